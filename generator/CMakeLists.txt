@@ -1,0 +1,29 @@
+# kanegen generator: GPL-2.0-or-later (it links GiNaC); see generator/LICENSE
+add_library(kanegen_generator
+  src/spec.cpp
+  src/system.cpp
+  src/kane.cpp
+  src/codegen.cpp
+  src/pipeline.cpp
+)
+add_library(kanegen::generator ALIAS kanegen_generator)
+target_include_directories(kanegen_generator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(kanegen_generator PUBLIC PkgConfig::GINAC fmt::fmt PRIVATE tomlplusplus::tomlplusplus)
+
+# the kanegen command
+set(KANEGEN_JIT_CXX "${CMAKE_CXX_COMPILER}" CACHE STRING "compiler kanegen uses to build models at run time")
+add_executable(kanegen
+  cli/main.cpp
+  cli/jit.cpp
+  cli/cmd_generate.cpp
+  cli/cmd_simulate.cpp
+  cli/cmd_eval.cpp
+  cli/cmd_spectral.cpp
+)
+target_include_directories(kanegen PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+target_compile_definitions(kanegen PRIVATE
+  KANEGEN_JIT_CXX="${KANEGEN_JIT_CXX}"
+  KANEGEN_RUNTIME_INCLUDE_DIR="${PROJECT_SOURCE_DIR}/runtime/include")
+target_link_libraries(kanegen PRIVATE kanegen::generator kanegen::runtime kanegen::signal CLI11::CLI11
+  nlohmann_json::nlohmann_json)
+install(TARGETS kanegen)

@@ -1,0 +1,97 @@
+// kanegen simulate MODEL --t-end T --out FILE.csv [--set name=value ...]
+#include <chrono>
+#include <cstdlib>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "commands.h"
+#include "jit.h"
+#include "kanegen/csv.h"
+#include "kanegen/dynamics.h"
+#include "kanegen/integrate.h"
+#include "state.h"
+
+namespace kanegen::cli {
+
+void set_by_name(const Model& m, State& s, const std::string& a) {
+  auto eq = a.find('=');
+  if (eq == std::string::npos || eq == 0) throw std::runtime_error(fmt::format("--set '{}': expected name=value", a));
+  std::string name = a.substr(0, eq), text = a.substr(eq + 1);
+  char* end = nullptr;
+  double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0') throw std::runtime_error(fmt::format("--set '{}': '{}' is not a number", a, text));
+  if (int i = m.parameter_index(name); i >= 0) {
+    s.p[i] = v;
+  } else if (int i = m.q_index(name); i >= 0) {
+    s.q[i] = v;
+  } else if (int i = m.u_index(name); i >= 0) {
+    s.u[i] = v;
+  } else if (int i = m.input_index(name); i >= 0) {
+    s.r[i] = v;
+  } else {
+    throw std::runtime_error(fmt::format("--set '{}': model '{}' has no parameter, coordinate, speed or input '{}'", a,
+                                         m.name(), name));
+  }
+}
+
+void add_simulate_command(CLI::App& app) {
+  struct Opts {
+    std::string model, out;
+    double t_end = 1, dt = 0.01, rtol = 1e-8, atol = 1e-10;
+    std::string method = "bdf";
+    std::vector<std::string> sets;
+  };
+  auto o = std::make_shared<Opts>();
+  CLI::App* cmd = app.add_subcommand("simulate", "integrate MODEL with CVODE and write its state and outputs as CSV");
+  cmd->add_option("MODEL", o->model, "model file (.toml)")->required();
+  cmd->add_option("--t-end", o->t_end, "end time (s)")->required();
+  cmd->add_option("--out", o->out, "CSV file: time, q..., u..., outputs...")->required();
+  cmd->add_option("--dt", o->dt, "output interval (s), default 0.01");
+  cmd->add_option("--rtol", o->rtol, "relative tolerance, default 1e-8");
+  cmd->add_option("--atol", o->atol, "absolute tolerance, default 1e-10");
+  cmd->add_option("--method", o->method, "bdf (stiff, default) or adams")->check(CLI::IsMember({"bdf", "adams"}));
+  cmd->add_option("--set", o->sets, "name=value: a parameter, an initial q or u, or a constant input")->take_all();
+  cmd->callback([o]() {
+    RunnableModel rm = load_runnable_model(o->model);
+    const Model& m = *rm.model;
+    State s(m);
+    for (const auto& a : o->sets) set_by_name(m, s, a);
+    std::vector<std::string> cols = {"time"};
+    for (const auto& n : m.q_names()) cols.push_back(n);
+    for (const auto& n : m.u_names()) cols.push_back(n);
+    for (const auto& n : m.output_names()) cols.push_back(n);
+    CsvWriter csv(o->out, cols);
+    Data data(m);
+    std::vector<double> row(cols.size());
+    long samples = 0;
+    auto sample = [&](double t, const double* q, const double* u) {
+      row[0] = t;
+      for (int i = 0; i < m.nq(); ++i) row[1 + i] = q[i];
+      for (int i = 0; i < m.nu(); ++i) row[1 + m.nq() + i] = u[i];
+      if (!compute_outputs(m, data, t, q, u, s.r.data(), s.p.data()))
+        throw std::runtime_error(fmt::format("the mass matrix is singular at t = {}", t));
+      for (int i = 0; i < m.ny(); ++i) row[1 + m.nq() + m.nu() + i] = data.y[i];
+      csv.row(row);
+      ++samples;
+      return true;
+    };
+    const std::vector<double> r = s.r;
+    auto inputs = [&r](double, const double*, const double*, double* out) {
+      for (size_t i = 0; i < r.size(); ++i) out[i] = r[i];
+    };
+    IntegratorOptions io;
+    io.rtol = o->rtol;
+    io.atol = o->atol;
+    io.method = o->method == "adams" ? IntegratorOptions::Method::adams : IntegratorOptions::Method::bdf;
+    auto t0 = std::chrono::steady_clock::now();
+    IntegrationStats st = integrate(m, s.q, s.u, s.p, 0.0, o->t_end, o->dt, io, sample, inputs);
+    double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    csv.close();
+    fmt::print("{}: simulated 0 to {} s ({} DOF): {} samples, {} steps, {} RHS evaluations, {:.3f} s; wrote {}\n",
+               m.name(), st.t_final, m.nu(), samples, st.steps, st.rhs_evaluations + st.jacobian_rhs_evaluations, wall,
+               o->out);
+  });
+}
+
+}  // namespace kanegen::cli

@@ -1,0 +1,12 @@
+// kanegen CLI subcommands; each adds itself to the app with its options and callback.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace kanegen::cli {
+
+void add_generate_command(CLI::App& app);
+void add_simulate_command(CLI::App& app);
+void add_eval_command(CLI::App& app);
+
+}  // namespace kanegen::cli

@@ -1,0 +1,99 @@
+#include "jit.h"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+#include <fmt/format.h>
+
+namespace kanegen::cli {
+
+namespace fs = std::filesystem;
+
+std::string cache_dir() {
+  if (const char* d = std::getenv("KANEGEN_CACHE_DIR"); d && *d) return d;
+  if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) return (fs::path(x) / "kanegen").string();
+  if (const char* h = std::getenv("HOME"); h && *h) return (fs::path(h) / ".cache" / "kanegen").string();
+  return (fs::temp_directory_path() / "kanegen-cache").string();
+}
+
+namespace {
+
+// run argv, stderr+stdout to log; returns the exit status
+int run(const std::vector<std::string>& argv, const std::string& log) {
+  pid_t pid = fork();
+  if (pid < 0) throw std::runtime_error("cannot start the compiler (fork failed)");
+  if (pid == 0) {
+    FILE* f = std::fopen(log.c_str(), "w");
+    if (f) {
+      dup2(fileno(f), 1);
+      dup2(fileno(f), 2);
+    }
+    std::vector<char*> args;
+    for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+    args.push_back(nullptr);
+    execvp(args[0], args.data());
+    std::fprintf(stderr, "cannot run %s\n", args[0]);
+    _exit(127);
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string tail(const std::string& path, size_t max_chars) {
+  std::ifstream f(path);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  std::string s = ss.str();
+  return s.size() > max_chars ? "..." + s.substr(s.size() - max_chars) : s;
+}
+
+}  // namespace
+
+std::shared_ptr<ModelLibrary> compile_and_load(const gen::GeneratedCode& code, const std::string& name) {
+  fs::path dir = cache_dir();
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw std::runtime_error(fmt::format("{}: cannot create the model cache ({})", dir.string(), ec.message()));
+  fs::path so = dir / fmt::format("{}-{}.so", name, code.hash);
+  if (!fs::exists(so)) {
+    // compile into a unique temporary, then rename: concurrent runs never see a partial library
+    std::string stem = fmt::format("{}-{}.{}", name, code.hash, getpid());
+    fs::path src = dir / (stem + ".cpp"), tmp = dir / (stem + ".so"), log = dir / (stem + ".log");
+    gen::write_file_atomically(src.string(), code.source);
+    const char* cxx = std::getenv("KANEGEN_CXX");
+    const char* inc = std::getenv("KANEGEN_INCLUDE_DIR");
+    std::vector<std::string> argv = {cxx && *cxx ? cxx : KANEGEN_JIT_CXX, "-O2", "-fno-math-errno", "-fPIC", "-shared",
+                                     "-fvisibility=hidden", "-DKANEGEN_MODEL_SHARED",
+                                     std::string("-I") + (inc && *inc ? inc : KANEGEN_RUNTIME_INCLUDE_DIR),
+                                     src.string(), "-o", tmp.string()};
+    int rc = run(argv, log.string());
+    if (rc != 0) {
+      std::string msg = tail(log.string(), 2000);
+      fs::remove(tmp, ec);
+      throw std::runtime_error(fmt::format("compiling the generated model failed (exit {}); source kept at {}\n{}", rc,
+                                           src.string(), msg));
+    }
+    fs::rename(tmp, so, ec);
+    if (ec) throw std::runtime_error(fmt::format("{}: cannot store the compiled model ({})", so.string(), ec.message()));
+    fs::remove(src, ec);
+    fs::remove(log, ec);
+  }
+  return ModelLibrary::open(so.string());
+}
+
+RunnableModel load_runnable_model(const std::string& model_path) {
+  RunnableModel r;
+  r.generated = gen::generate_model(model_path);
+  r.library = compile_and_load(r.generated.code, r.generated.system.name);
+  r.model = std::make_unique<Model>(r.library->abi());
+  return r;
+}
+
+}  // namespace kanegen::cli

@@ -1,0 +1,32 @@
+// kanegen: generate Kane's equations from model files, simulate and evaluate them.
+#include <cstdio>
+#include <exception>
+
+#include <CLI/CLI.hpp>
+
+#include "cmd_spectral.h"
+#include "commands.h"
+#include "kanegen/gen/spec.h"
+#include "kanegen/gen/version.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"kanegen " KANEGEN_VERSION ": Kane's equations of motion from declarative model files"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", KANEGEN_VERSION);
+  kanegen::cli::add_generate_command(app);
+  kanegen::cli::add_simulate_command(app);
+  kanegen::cli::add_eval_command(app);
+  kanegen::cli::add_spectral_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const kanegen::gen::ModelError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "kanegen: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,39 @@
+// kanegen generator: System -> Equations by Kane's method (stage 2b).
+//
+//   M(q, p) u' = F(t, q, u, r, p),   q' = G(q, u, t, p),   y = Y(t, q, u, u', r, p)
+//
+// Kinematics is recursive (each frame from its parent, each point from its base) and every
+// non-trivial quantity is named by an intermediate symbol (Autolev's "autoz"), so expressions stay
+// small and are never expanded. M is built from partial velocities directly:
+//   M_rs = sum_B m v_r.v_s + w_r.I.w_s,   F_r = F_r(active) - sum_B (m a0.v_r + (I a0_w + w x I w).w_r)
+// with a0 the velocity-only part of the acceleration.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <ginac/ginac.h>
+
+#include "kanegen/gen/system.h"
+
+namespace kanegen::gen {
+
+// z = def, where def uses q, u, t, p, r and earlier intermediates only
+struct Intermediate {
+  GiNaC::symbol sym;
+  GiNaC::ex def;
+};
+
+struct Equations {
+  std::vector<Intermediate> intermediates;  // dependency order
+  std::vector<GiNaC::ex> mass_matrix;       // nu*nu, row-major (symmetric)
+  std::vector<GiNaC::ex> forcing;           // nu
+  std::vector<GiNaC::ex> kinematics;        // nq: G
+  std::vector<GiNaC::ex> outputs;           // ny
+};
+
+// Kane's method for a holonomic system with independent speeds (q' linear in u); throws ModelError
+// when the kinematic equations are not linear in the speeds
+Equations kanes_method(const System& system);
+
+}  // namespace kanegen::gen

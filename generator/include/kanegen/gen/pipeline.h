@@ -1,0 +1,37 @@
+// kanegen generator: the three stages in one call, and writing their output.
+//   model file -> ModelSpec (spec.h) -> System (system.h) -> Equations (kane.h) -> C++ (codegen.h)
+#pragma once
+
+#include <string>
+
+#include "kanegen/gen/codegen.h"
+#include "kanegen/gen/kane.h"
+#include "kanegen/gen/spec.h"
+#include "kanegen/gen/system.h"
+
+namespace kanegen::gen {
+
+struct GeneratedModel {
+  ModelSpec spec;
+  System system;
+  Equations equations;
+  GeneratedCode code;
+  double derive_seconds = 0;  // spec + system + Kane
+  double emit_seconds = 0;    // CSE + printing
+};
+
+// source_root: when not empty, the banner names the model file relative to it
+// name: when not empty, replaces the model's own name (a C identifier)
+GeneratedModel generate_model(const std::string& model_path, const std::string& source_root = "",
+                              const std::string& name = "");
+GeneratedModel generate_model_from_spec(const ModelSpec& spec, const std::string& source_label);
+
+// write <dir>/<name>.h and <dir>/<name>.cpp (and a Makefile-style depfile listing every model
+// file read, when depfile is not empty); each file is written to a temporary and renamed, so an
+// error leaves no partial output
+void write_generated(const GeneratedModel& model, const std::string& dir, const std::string& depfile = "");
+
+// write text to path atomically (temporary + rename); throws std::runtime_error
+void write_file_atomically(const std::string& path, const std::string& text);
+
+}  // namespace kanegen::gen

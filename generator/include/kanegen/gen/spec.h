@@ -1,0 +1,178 @@
+// kanegen generator: model file -> ModelSpec (stage 1 of 3: spec -> system -> code).
+//
+// A ModelSpec is the merged, typed content of a model file and the files it includes, with the
+// source location of every piece of text, so that later stages can report "file:line:col: what".
+// Nothing here knows GiNaC: expressions are still text.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace kanegen::gen {
+
+// where a piece of model text came from
+struct SourceLoc {
+  std::string file;
+  int line = 0;
+  int column = 0;
+  std::string str() const;  // "file:line:col"
+};
+
+// every error in a model file: what() is "file:line:col: what is wrong"
+class ModelError : public std::runtime_error {
+ public:
+  ModelError(const SourceLoc& where, const std::string& what);
+  const SourceLoc& where() const { return where_; }
+  const std::string& what_only() const { return what_only_; }
+
+ private:
+  SourceLoc where_;
+  std::string what_only_;
+};
+
+// an expression as written, with its location
+struct ExprText {
+  std::string text;
+  SourceLoc loc;
+  bool empty() const { return text.empty(); }
+};
+using Vec3Text = std::array<ExprText, 3>;
+
+struct ParameterSpec {
+  std::string name;
+  double value = 0;
+  std::string unit, description;
+  SourceLoc loc;
+};
+
+struct ConstantSpec {
+  std::string name;
+  ExprText value;
+  std::string description;
+  SourceLoc loc;
+};
+
+struct CoordinateSpec {
+  std::string name;
+  std::string speed;  // name of the generalised speed
+  ExprText qdot;      // kinematic equation q' = G(q, u); empty: q' = speed
+  double initial = 0, initial_speed = 0;
+  std::string unit, description;
+  SourceLoc loc;
+};
+
+struct InputSpec {
+  std::string name;
+  std::string unit, description;
+  SourceLoc loc;
+};
+
+struct RotationSpec {
+  char axis = 'z';  // 'x', 'y' or 'z' (body-fixed)
+  ExprText angle;
+};
+
+struct FrameSpec {
+  std::string name, parent;
+  std::vector<RotationSpec> rotations;
+  SourceLoc loc;
+};
+
+struct BodySpec {
+  std::string name;
+  ExprText mass;
+  Vec3Text mass_centre;                // in the body frame from the body's origin
+  std::array<ExprText, 6> inertia;     // xx yy zz xy yz zx, about the mass centre
+  std::string description;
+  SourceLoc loc;
+};
+
+struct PointSpec {
+  std::string name, body;  // body: a body or a frame
+  Vec3Text position;
+  SourceLoc loc;
+};
+
+// a place on a parent: either a named point or a vector in the parent's frame
+struct LocationSpec {
+  std::string point;
+  Vec3Text vector;
+  SourceLoc loc;
+};
+
+enum class JointType { pin, slider, planar, weld, compliant, spherical };
+
+struct JointSpec {
+  std::string name;
+  JointType type = JointType::pin;
+  std::string parent, child;
+  LocationSpec location;
+  char axis = 'z';
+  ExprText motion;                        // pin/compliant: angle; slider: distance
+  std::vector<std::string> coordinates;   // planar: x, y, angle; spherical: a, b, c
+  std::string sequence;                   // spherical: e.g. "zxy"
+  std::vector<std::string> translation;   // compliant: 1 or 2 coordinates
+  char translation_axis = 0;              // compliant 1-D: axis of the parent
+  std::vector<ExprText> spring;           // compliant: force per translation coordinate
+  std::vector<RotationSpec> rotations;    // constant offset before the motion
+  SourceLoc loc;
+};
+
+struct ForceSpec {
+  std::string name, point, frame, reaction;
+  Vec3Text vector;
+  SourceLoc loc;
+};
+
+struct TorqueSpec {
+  std::string name, body, frame, reaction;
+  Vec3Text vector;
+  SourceLoc loc;
+};
+
+struct SpringSpec {
+  std::string name;
+  std::array<std::string, 2> points;
+  ExprText stiffness, damping, rest_length;
+  SourceLoc loc;
+};
+
+struct OutputSpec {
+  std::string name;
+  ExprText expr;         // either an expression ...
+  std::string quantity;  // ... or a named quantity
+  std::string point, body, frame;
+  std::vector<char> components;  // subset of x y z
+  SourceLoc loc;
+};
+
+struct ModelSpec {
+  std::string name, description;
+  std::string newtonian = "N";
+  std::optional<Vec3Text> gravity;
+  std::string file;                   // the top model file
+  std::vector<std::string> files;     // it and every file it includes (for build dependencies)
+
+  std::vector<ParameterSpec> parameters;
+  std::vector<ConstantSpec> constants;
+  std::vector<CoordinateSpec> coordinates;
+  std::vector<InputSpec> inputs;
+  std::vector<FrameSpec> frames;
+  std::vector<BodySpec> bodies;
+  std::vector<PointSpec> points;
+  std::vector<JointSpec> joints;
+  std::vector<ForceSpec> forces;
+  std::vector<TorqueSpec> torques;
+  std::vector<SpringSpec> springs;
+  std::vector<OutputSpec> outputs;
+};
+
+// read a model file and everything it includes; throws ModelError
+ModelSpec load_model_spec(const std::string& path);
+// the same from text (tests); `virtual_path` names it in messages and resolves includes
+ModelSpec load_model_spec_from_string(const std::string& text, const std::string& virtual_path);
+
+}  // namespace kanegen::gen

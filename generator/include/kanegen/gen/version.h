@@ -1,0 +1,2 @@
+#pragma once
+#define KANEGEN_VERSION "0.1.0"

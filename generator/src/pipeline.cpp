@@ -1,0 +1,79 @@
+#include "kanegen/gen/pipeline.h"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include <fmt/format.h>
+
+namespace kanegen::gen {
+
+namespace fs = std::filesystem;
+
+namespace {
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+}  // namespace
+
+GeneratedModel generate_model_from_spec(const ModelSpec& spec, const std::string& source_label) {
+  GeneratedModel g;
+  auto t0 = std::chrono::steady_clock::now();
+  g.spec = spec;
+  g.system = build_system(g.spec);
+  g.equations = kanes_method(g.system);
+  g.derive_seconds = seconds_since(t0);
+  auto t1 = std::chrono::steady_clock::now();
+  g.code = emit_cpp(g.system, g.equations, EmitOptions{source_label});
+  g.emit_seconds = seconds_since(t1);
+  return g;
+}
+
+GeneratedModel generate_model(const std::string& model_path, const std::string& source_root, const std::string& name) {
+  auto t0 = std::chrono::steady_clock::now();
+  ModelSpec spec = load_model_spec(model_path);
+  if (!name.empty()) spec.name = name;
+  double parse_s = seconds_since(t0);
+  std::string label = model_path;
+  if (!source_root.empty()) label = fs::relative(fs::absolute(model_path), fs::absolute(source_root)).generic_string();
+  GeneratedModel g = generate_model_from_spec(spec, label);
+  g.derive_seconds += parse_s;
+  return g;
+}
+
+void write_file_atomically(const std::string& path, const std::string& text) {
+  std::string tmp = path + ".partial";
+  {
+    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+    if (!f) throw std::runtime_error(fmt::format("{}: cannot write", path));
+    f << text;
+    f.close();
+    if (!f) {
+      std::remove(tmp.c_str());
+      throw std::runtime_error(fmt::format("{}: cannot write", path));
+    }
+  }
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) {
+    std::remove(tmp.c_str());
+    throw std::runtime_error(fmt::format("{}: cannot write ({})", path, ec.message()));
+  }
+}
+
+void write_generated(const GeneratedModel& g, const std::string& dir, const std::string& depfile) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw std::runtime_error(fmt::format("{}: cannot create directory ({})", dir, ec.message()));
+  std::string base = (fs::path(dir) / g.system.name).string();
+  write_file_atomically(base + ".h", g.code.header);
+  write_file_atomically(base + ".cpp", g.code.source);
+  if (!depfile.empty()) {
+    std::string deps = base + ".cpp:";
+    for (const auto& f : g.system.files) deps += " " + fs::absolute(f).string();
+    write_file_atomically(depfile, deps + "\n");
+  }
+}
+
+}  // namespace kanegen::gen

@@ -1,0 +1,546 @@
+// model file -> ModelSpec: parse TOML, merge includes/overrides/removals, type every field.
+#include "kanegen/gen/spec.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <toml++/toml.h>
+
+namespace kanegen::gen {
+
+std::string SourceLoc::str() const { return fmt::format("{}:{}:{}", file, line, column); }
+
+ModelError::ModelError(const SourceLoc& where, const std::string& what)
+    : std::runtime_error(where.str() + ": " + what), where_(where), what_only_(what) {}
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// the element kinds a model file holds, in the order they are merged
+const std::vector<std::string> kKinds = {"parameter", "constant", "coordinate", "input",
+                                         "frame",     "body",     "point",      "joint",
+                                         "force",     "torque",   "spring",     "output"};
+
+SourceLoc loc_of(const toml::node& n, const std::string& fallback_file) {
+  const auto& s = n.source();
+  SourceLoc l;
+  l.file = s.path ? *s.path : fallback_file;
+  l.line = static_cast<int>(s.begin.line);
+  l.column = static_cast<int>(s.begin.column);
+  return l;
+}
+
+// one named element of some kind, as merged so far
+struct Element {
+  std::string kind, name;
+  toml::table table;
+  SourceLoc loc;
+};
+
+struct Merged {
+  std::map<std::string, std::vector<Element>> by_kind;  // kind -> elements in order
+  toml::table top;                                      // scalar top-level keys
+  std::vector<std::string> files;
+};
+
+// typed field access with "file:line:col: what" errors
+class Fields {
+ public:
+  Fields(const Element& e) : e_(e) {}
+
+  const toml::node* node(const std::string& key) const { return e_.table.get(key); }
+  SourceLoc loc(const std::string& key) const {
+    const toml::node* n = node(key);
+    return n ? loc_of(*n, e_.loc.file) : e_.loc;
+  }
+  bool has(const std::string& key) const { return node(key) != nullptr; }
+
+  std::string str(const std::string& key, const std::string& def = "", bool required = false) const {
+    const toml::node* n = node(key);
+    if (!n) {
+      if (required) throw ModelError(e_.loc, fmt::format("{} '{}': missing '{}'", e_.kind, e_.name, key));
+      return def;
+    }
+    if (!n->is_string())
+      throw ModelError(loc(key), fmt::format("{} '{}': '{}' must be a string", e_.kind, e_.name, key));
+    return std::string(*n->as_string());
+  }
+  double number(const std::string& key, double def) const {
+    const toml::node* n = node(key);
+    if (!n) return def;
+    if (n->is_integer()) return static_cast<double>(n->as_integer()->get());
+    if (n->is_floating_point()) return n->as_floating_point()->get();
+    throw ModelError(loc(key), fmt::format("{} '{}': '{}' must be a number", e_.kind, e_.name, key));
+  }
+  bool boolean(const std::string& key) const {
+    const toml::node* n = node(key);
+    if (!n) return false;
+    if (!n->is_boolean())
+      throw ModelError(loc(key), fmt::format("{} '{}': '{}' must be true or false", e_.kind, e_.name, key));
+    return n->as_boolean()->get();
+  }
+  // a string or a number, as expression text
+  ExprText expr_of(const toml::node& n, const std::string& what) const {
+    ExprText x;
+    x.loc = loc_of(n, e_.loc.file);
+    if (n.is_string()) {
+      x.text = std::string(*n.as_string());
+      if (x.text.find_first_not_of(" \t") == std::string::npos)
+        throw ModelError(x.loc, fmt::format("{} '{}': {} is an empty expression", e_.kind, e_.name, what));
+    } else if (n.is_integer()) {
+      x.text = std::to_string(n.as_integer()->get());
+    } else if (n.is_floating_point()) {
+      x.text = fmt::format("{:.17g}", n.as_floating_point()->get());
+    } else {
+      throw ModelError(x.loc, fmt::format("{} '{}': {} must be an expression (a string or a number)",
+                                          e_.kind, e_.name, what));
+    }
+    return x;
+  }
+  ExprText expr(const std::string& key, bool required = false, const std::string& def = "") const {
+    const toml::node* n = node(key);
+    if (!n) {
+      if (required) throw ModelError(e_.loc, fmt::format("{} '{}': missing '{}'", e_.kind, e_.name, key));
+      return ExprText{def, e_.loc};
+    }
+    return expr_of(*n, "'" + key + "'");
+  }
+  const toml::array& array(const std::string& key) const {
+    const toml::node* n = node(key);
+    if (!n || !n->is_array())
+      throw ModelError(loc(key), fmt::format("{} '{}': '{}' must be an array", e_.kind, e_.name, key));
+    return *n->as_array();
+  }
+  Vec3Text vec3(const std::string& key, bool required = false) const {
+    Vec3Text v;
+    if (!has(key)) {
+      if (required) throw ModelError(e_.loc, fmt::format("{} '{}': missing '{}'", e_.kind, e_.name, key));
+      for (auto& c : v) c = ExprText{"0", e_.loc};
+      return v;
+    }
+    const toml::array& a = array(key);
+    if (a.size() != 3)
+      throw ModelError(loc(key), fmt::format("{} '{}': '{}' must have 3 components, has {}", e_.kind,
+                                             e_.name, key, a.size()));
+    for (size_t i = 0; i < 3; ++i) v[i] = expr_of(*a.get(i), fmt::format("'{}' component {}", key, i + 1));
+    return v;
+  }
+  std::vector<std::string> strings(const std::string& key) const {
+    std::vector<std::string> out;
+    if (!has(key)) return out;
+    const toml::array& a = array(key);
+    for (size_t i = 0; i < a.size(); ++i) {
+      if (!a.get(i)->is_string())
+        throw ModelError(loc_of(*a.get(i), e_.loc.file),
+                         fmt::format("{} '{}': '{}' must hold names (strings)", e_.kind, e_.name, key));
+      out.emplace_back(*a.get(i)->as_string());
+    }
+    return out;
+  }
+  std::vector<ExprText> exprs(const std::string& key) const {
+    std::vector<ExprText> out;
+    if (!has(key)) return out;
+    const toml::array& a = array(key);
+    for (size_t i = 0; i < a.size(); ++i) out.push_back(expr_of(*a.get(i), fmt::format("'{}' entry {}", key, i + 1)));
+    return out;
+  }
+  char axis(const std::string& key, char def) const {
+    std::string s = str(key, std::string(1, def));
+    if (s.size() != 1 || (s[0] != 'x' && s[0] != 'y' && s[0] != 'z'))
+      throw ModelError(loc(key), fmt::format("{} '{}': '{}' must be \"x\", \"y\" or \"z\", not \"{}\"", e_.kind,
+                                             e_.name, key, s));
+    return s[0];
+  }
+  std::vector<RotationSpec> rotations(const std::string& key) const {
+    std::vector<RotationSpec> out;
+    if (!has(key)) return out;
+    const toml::array& a = array(key);
+    for (size_t i = 0; i < a.size(); ++i) {
+      const toml::node* r = a.get(i);
+      const toml::array* pair = r->as_array();
+      if (!pair || pair->size() != 2 || !pair->get(0)->is_string())
+        throw ModelError(loc_of(*r, e_.loc.file),
+                         fmt::format("{} '{}': each of '{}' must be [\"axis\", \"angle\"]", e_.kind, e_.name, key));
+      std::string ax(*pair->get(0)->as_string());
+      if (ax != "x" && ax != "y" && ax != "z")
+        throw ModelError(loc_of(*pair->get(0), e_.loc.file),
+                         fmt::format("{} '{}': rotation axis must be \"x\", \"y\" or \"z\", not \"{}\"", e_.kind,
+                                     e_.name, ax));
+      out.push_back(RotationSpec{ax[0], expr_of(*pair->get(1), "rotation angle")});
+    }
+    return out;
+  }
+  // reject keys nobody reads (a typo must not pass silently)
+  void only(std::initializer_list<const char*> keys) const {
+    std::set<std::string> ok(keys.begin(), keys.end());
+    ok.insert({"name", "override", "replace", "description"});
+    for (auto&& [k, v] : e_.table) {
+      if (!ok.count(std::string(k.str())))
+        throw ModelError(loc_of(v, e_.loc.file),
+                         fmt::format("{} '{}': unknown key '{}'", e_.kind, e_.name, std::string(k.str())));
+    }
+  }
+
+ private:
+  const Element& e_;
+};
+
+void merge_file(const std::string& path, const std::string* text, Merged& m, std::vector<std::string>& stack,
+                const SourceLoc& included_from);
+
+// parse one file (or text), then merge its includes and elements into m
+void merge_table(const toml::table& root, const std::string& path, Merged& m, std::vector<std::string>& stack) {
+  // includes first, in order
+  if (const toml::node* inc = root.get("include")) {
+    std::vector<const toml::node*> items;
+    if (inc->is_string()) {
+      items.push_back(inc);
+    } else if (inc->is_array()) {
+      for (const auto& n : *inc->as_array()) items.push_back(&n);
+    } else {
+      throw ModelError(loc_of(*inc, path), "'include' must be a file name or a list of file names");
+    }
+    for (const toml::node* n : items) {
+      if (!n->is_string()) throw ModelError(loc_of(*n, path), "'include' must hold file names (strings)");
+      fs::path p = fs::path(path).parent_path() / std::string(*n->as_string());
+      merge_file(p.lexically_normal().string(), nullptr, m, stack, loc_of(*n, path));
+    }
+  }
+
+  // top-level scalars: later files override earlier ones
+  static const std::set<std::string> kTop = {"name", "description", "newtonian", "gravity", "include", "remove"};
+  for (auto&& [k, v] : root) {
+    std::string key(k.str());
+    bool is_kind = std::find(kKinds.begin(), kKinds.end(), key) != kKinds.end();
+    if (!is_kind && !kTop.count(key))
+      throw ModelError(loc_of(v, path), fmt::format("unknown top-level key '{}' (element kinds are written "
+                                                    "[[parameter]], [[body]], ...)", key));
+    if (!is_kind && key != "include" && key != "remove") m.top.insert_or_assign(key, v);
+  }
+
+  // elements: add, override (merge fields) or replace, by kind and name
+  for (const std::string& kind : kKinds) {
+    const toml::node* n = root.get(kind);
+    if (!n) continue;
+    const toml::array* arr = n->as_array();
+    if (!arr || !arr->is_array_of_tables())
+      throw ModelError(loc_of(*n, path), fmt::format("'{}' must be written as [[{}]] tables", kind, kind));
+    std::set<std::string> seen_here;
+    auto& list = m.by_kind[kind];
+    for (const toml::node& item : *arr) {
+      const toml::table& t = *item.as_table();
+      SourceLoc l = loc_of(item, path);
+      const toml::node* nm = t.get("name");
+      if (!nm || !nm->is_string()) throw ModelError(l, fmt::format("[[{}]] without a name", kind));
+      std::string name(*nm->as_string());
+      l = loc_of(*nm, path);
+      if (!seen_here.insert(name).second)
+        throw ModelError(l, fmt::format("duplicate {} name '{}'", kind, name));
+      bool ov = t.get("override") && t.get("override")->value_or(false);
+      bool rp = t.get("replace") && t.get("replace")->value_or(false);
+      auto it = std::find_if(list.begin(), list.end(), [&](const Element& e) { return e.name == name; });
+      if (it == list.end()) {
+        if (ov || rp)
+          throw ModelError(l, fmt::format("{} '{}' is marked {} but no included file defines it", kind, name,
+                                          ov ? "override" : "replace"));
+        list.push_back(Element{kind, name, t, l});
+      } else if (ov) {
+        for (auto&& [k, v] : t) it->table.insert_or_assign(k, v);
+      } else if (rp) {
+        it->table = t;
+        it->loc = l;
+      } else {
+        throw ModelError(l, fmt::format("duplicate {} name '{}' (first defined at {}); write override = true or "
+                                        "replace = true to change an included element",
+                                        kind, name, it->loc.str()));
+      }
+    }
+  }
+
+  // removals
+  if (const toml::node* rm = root.get("remove")) {
+    if (!rm->is_table()) throw ModelError(loc_of(*rm, path), "'remove' must be a table: [remove] kind = [names]");
+    for (auto&& [k, v] : *rm->as_table()) {
+      std::string kind(k.str());
+      if (std::find(kKinds.begin(), kKinds.end(), kind) == kKinds.end())
+        throw ModelError(loc_of(v, path), fmt::format("remove: unknown element kind '{}'", kind));
+      if (!v.is_array()) throw ModelError(loc_of(v, path), fmt::format("remove: '{}' must be a list of names", kind));
+      auto& list = m.by_kind[kind];
+      for (const toml::node& nm : *v.as_array()) {
+        if (!nm.is_string()) throw ModelError(loc_of(nm, path), "remove: names must be strings");
+        std::string name(*nm.as_string());
+        auto it = std::find_if(list.begin(), list.end(), [&](const Element& e) { return e.name == name; });
+        if (it == list.end())
+          throw ModelError(loc_of(nm, path), fmt::format("remove: there is no {} named '{}'", kind, name));
+        list.erase(it);
+      }
+    }
+  }
+}
+
+void merge_file(const std::string& path, const std::string* text, Merged& m, std::vector<std::string>& stack,
+                const SourceLoc& included_from) {
+  if (std::find(stack.begin(), stack.end(), path) != stack.end())
+    throw ModelError(included_from, fmt::format("'{}' includes itself (through {})", path, stack.back()));
+  toml::table root;
+  try {
+    if (text) {
+      root = toml::parse(*text, path);
+    } else {
+      std::ifstream f(path, std::ios::binary);
+      if (!f) {
+        if (included_from.file.empty()) throw ModelError(SourceLoc{path, 0, 0}, "cannot open the model file");
+        throw ModelError(included_from, fmt::format("cannot open included file '{}'", path));
+      }
+      std::stringstream ss;
+      ss << f.rdbuf();
+      root = toml::parse(ss.str(), path);
+    }
+  } catch (const toml::parse_error& e) {
+    SourceLoc l{path, static_cast<int>(e.source().begin.line), static_cast<int>(e.source().begin.column)};
+    throw ModelError(l, fmt::format("TOML syntax error: {}", e.description()));
+  }
+  m.files.push_back(path);
+  stack.push_back(path);
+  merge_table(root, path, m, stack);
+  stack.pop_back();
+}
+
+JointType joint_type(const Fields& f, const std::string& name) {
+  std::string t = f.str("type", "", true);
+  if (t == "pin") return JointType::pin;
+  if (t == "slider") return JointType::slider;
+  if (t == "planar") return JointType::planar;
+  if (t == "weld") return JointType::weld;
+  if (t == "compliant") return JointType::compliant;
+  if (t == "spherical") return JointType::spherical;
+  throw ModelError(f.loc("type"), fmt::format("joint '{}': unknown type '{}' (pin, slider, planar, weld, "
+                                              "compliant, spherical)", name, t));
+}
+
+LocationSpec location(const Fields& f) {
+  LocationSpec l;
+  l.loc = f.loc("location");
+  if (f.has("location") && f.node("location")->is_string()) {
+    l.point = f.str("location");
+  } else {
+    l.vector = f.vec3("location");
+  }
+  return l;
+}
+
+std::vector<char> components(const Fields& f, const std::string& owner) {
+  std::vector<char> out;
+  for (const std::string& c : f.strings("components")) {
+    if (c != "x" && c != "y" && c != "z")
+      throw ModelError(f.loc("components"), fmt::format("output '{}': components are \"x\", \"y\", \"z\"", owner));
+    out.push_back(c[0]);
+  }
+  if (out.empty()) out = {'x', 'y', 'z'};
+  return out;
+}
+
+ModelSpec build_spec(Merged& m, const std::string& path) {
+  ModelSpec s;
+  s.file = path;
+  s.files = m.files;
+  s.name = fs::path(path).stem().string();
+  if (auto v = m.top["name"].value<std::string>()) s.name = *v;
+  if (auto v = m.top["description"].value<std::string>()) s.description = *v;
+  if (auto v = m.top["newtonian"].value<std::string>()) s.newtonian = *v;
+  if (const toml::node* g = m.top.get("gravity")) {
+    Element e{"model", s.name, toml::table{{"gravity", *g}}, loc_of(*g, path)};
+    s.gravity = Fields(e).vec3("gravity");
+  }
+
+  for (const Element& e : m.by_kind["parameter"]) {
+    Fields f(e);
+    f.only({"value", "unit"});
+    if (!f.has("value")) throw ModelError(e.loc, fmt::format("parameter '{}': missing 'value'", e.name));
+    s.parameters.push_back({e.name, f.number("value", 0), f.str("unit"), f.str("description"), e.loc});
+  }
+  for (const Element& e : m.by_kind["constant"]) {
+    Fields f(e);
+    f.only({"value", "unit"});
+    s.constants.push_back({e.name, f.expr("value", true), f.str("description"), e.loc});
+  }
+  for (const Element& e : m.by_kind["coordinate"]) {
+    Fields f(e);
+    f.only({"speed", "qdot", "initial", "initial_speed", "unit"});
+    CoordinateSpec c;
+    c.name = e.name;
+    std::string def = (!e.name.empty() && e.name[0] == 'q') ? "u" + e.name.substr(1) : "u_" + e.name;
+    c.speed = f.str("speed", def);
+    c.qdot = f.expr("qdot");
+    c.initial = f.number("initial", 0);
+    c.initial_speed = f.number("initial_speed", 0);
+    c.unit = f.str("unit");
+    c.description = f.str("description");
+    c.loc = e.loc;
+    s.coordinates.push_back(c);
+  }
+  for (const Element& e : m.by_kind["input"]) {
+    Fields f(e);
+    f.only({"unit"});
+    s.inputs.push_back({e.name, f.str("unit"), f.str("description"), e.loc});
+  }
+  for (const Element& e : m.by_kind["frame"]) {
+    Fields f(e);
+    f.only({"parent", "rotations"});
+    s.frames.push_back({e.name, f.str("parent", "", true), f.rotations("rotations"), e.loc});
+  }
+  for (const Element& e : m.by_kind["body"]) {
+    Fields f(e);
+    f.only({"mass", "mass_centre", "inertia"});
+    BodySpec b;
+    b.name = e.name;
+    b.loc = e.loc;
+    if (!f.has("mass")) throw ModelError(e.loc, fmt::format("body '{}' has no mass", e.name));
+    b.mass = f.expr("mass", true);
+    b.mass_centre = f.vec3("mass_centre");
+    b.description = f.str("description");
+    static const char* keys[6] = {"xx", "yy", "zz", "xy", "yz", "zx"};
+    for (auto& c : b.inertia) c = ExprText{"0", e.loc};
+    if (f.has("inertia")) {
+      const toml::node* in = f.node("inertia");
+      if (!in->is_table())
+        throw ModelError(f.loc("inertia"), fmt::format("body '{}': 'inertia' must be a table {{ xx = ..., ... }}", e.name));
+      Element sub{"body", e.name, *in->as_table(), f.loc("inertia")};
+      Fields fi(sub);
+      for (auto&& [k, v] : *in->as_table()) {
+        std::string key(k.str());
+        auto it = std::find_if(std::begin(keys), std::end(keys), [&](const char* x) { return key == x; });
+        if (it == std::end(keys))
+          throw ModelError(loc_of(v, e.loc.file),
+                           fmt::format("body '{}': unknown inertia component '{}' (xx yy zz xy yz zx)", e.name, key));
+      }
+      for (int i = 0; i < 6; ++i)
+        if (fi.has(keys[i])) b.inertia[i] = fi.expr(keys[i]);
+    }
+    s.bodies.push_back(b);
+  }
+  for (const Element& e : m.by_kind["point"]) {
+    Fields f(e);
+    f.only({"body", "position"});
+    s.points.push_back({e.name, f.str("body", "", true), f.vec3("position"), e.loc});
+  }
+  for (const Element& e : m.by_kind["joint"]) {
+    Fields f(e);
+    f.only({"type", "parent", "child", "location", "axis", "coordinate", "angle", "distance", "coordinates",
+            "sequence", "translation", "translation_axis", "spring", "rotations"});
+    JointSpec j;
+    j.name = e.name;
+    j.loc = e.loc;
+    j.type = joint_type(f, e.name);
+    j.parent = f.str("parent", "", true);
+    j.child = f.str("child", "", true);
+    j.location = location(f);
+    j.axis = f.axis("axis", 'z');
+    j.rotations = f.rotations("rotations");
+    bool needs_motion = j.type == JointType::pin || j.type == JointType::slider || j.type == JointType::compliant;
+    if (needs_motion) {
+      const char* alt = j.type == JointType::slider ? "distance" : "angle";
+      if (f.has("coordinate") && f.has(alt))
+        throw ModelError(f.loc(alt), fmt::format("joint '{}': give 'coordinate' or '{}', not both", e.name, alt));
+      if (f.has("coordinate")) {
+        j.motion = ExprText{f.str("coordinate"), f.loc("coordinate")};
+      } else if (f.has(alt)) {
+        j.motion = f.expr(alt);
+      } else {
+        throw ModelError(e.loc, fmt::format("joint '{}': missing 'coordinate' (or '{}')", e.name, alt));
+      }
+    }
+    if (j.type == JointType::planar || j.type == JointType::spherical) {
+      j.coordinates = f.strings("coordinates");
+      if (j.coordinates.size() != 3)
+        throw ModelError(f.has("coordinates") ? f.loc("coordinates") : e.loc,
+                         fmt::format("joint '{}': a {} joint needs 'coordinates' with 3 names", e.name,
+                                     j.type == JointType::planar ? "planar" : "spherical"));
+    }
+    if (j.type == JointType::spherical) {
+      j.sequence = f.str("sequence", "", true);
+      if (j.sequence.size() != 3 || j.sequence.find_first_not_of("xyz") != std::string::npos)
+        throw ModelError(f.loc("sequence"), fmt::format("joint '{}': 'sequence' must be three axes such as \"zxy\"", e.name));
+    }
+    if (j.type == JointType::compliant) {
+      j.translation = f.strings("translation");
+      if (j.translation.empty() || j.translation.size() > 2)
+        throw ModelError(f.has("translation") ? f.loc("translation") : e.loc,
+                         fmt::format("joint '{}': a compliant joint needs 'translation' with 1 or 2 coordinates", e.name));
+      if (j.translation.size() == 1) j.translation_axis = f.axis("translation_axis", 'x');
+      j.spring = f.exprs("spring");
+      if (j.spring.size() != j.translation.size())
+        throw ModelError(f.has("spring") ? f.loc("spring") : e.loc,
+                         fmt::format("joint '{}': 'spring' needs one force expression per translation coordinate ({})",
+                                     e.name, j.translation.size()));
+    }
+    s.joints.push_back(j);
+  }
+  for (const Element& e : m.by_kind["force"]) {
+    Fields f(e);
+    f.only({"point", "vector", "frame", "reaction"});
+    s.forces.push_back({e.name, f.str("point", "", true), f.str("frame", s.newtonian), f.str("reaction"),
+                        f.vec3("vector", true), e.loc});
+  }
+  for (const Element& e : m.by_kind["torque"]) {
+    Fields f(e);
+    f.only({"body", "vector", "frame", "reaction"});
+    s.torques.push_back({e.name, f.str("body", "", true), f.str("frame", s.newtonian), f.str("reaction"),
+                         f.vec3("vector", true), e.loc});
+  }
+  for (const Element& e : m.by_kind["spring"]) {
+    Fields f(e);
+    f.only({"points", "stiffness", "damping", "rest_length"});
+    SpringSpec sp;
+    sp.name = e.name;
+    sp.loc = e.loc;
+    auto pts = f.strings("points");
+    if (pts.size() != 2) throw ModelError(f.loc("points"), fmt::format("spring '{}': 'points' must name 2 points", e.name));
+    sp.points = {pts[0], pts[1]};
+    sp.stiffness = f.expr("stiffness", true);
+    sp.damping = f.expr("damping", false, "0");
+    sp.rest_length = f.expr("rest_length");
+    s.springs.push_back(sp);
+  }
+  for (const Element& e : m.by_kind["output"]) {
+    Fields f(e);
+    f.only({"expr", "quantity", "point", "body", "frame", "components"});
+    OutputSpec o;
+    o.name = e.name;
+    o.loc = e.loc;
+    if (f.has("expr") == f.has("quantity"))
+      throw ModelError(e.loc, fmt::format("output '{}': give exactly one of 'expr' and 'quantity'", e.name));
+    o.expr = f.expr("expr");
+    o.quantity = f.str("quantity");
+    o.point = f.str("point");
+    o.body = f.str("body");
+    o.frame = f.str("frame", s.newtonian);
+    o.components = components(f, e.name);
+    s.outputs.push_back(o);
+  }
+  return s;
+}
+
+}  // namespace
+
+ModelSpec load_model_spec(const std::string& path) {
+  Merged m;
+  std::vector<std::string> stack;
+  merge_file(path, nullptr, m, stack, SourceLoc{});
+  return build_spec(m, path);
+}
+
+ModelSpec load_model_spec_from_string(const std::string& text, const std::string& virtual_path) {
+  Merged m;
+  std::vector<std::string> stack;
+  merge_file(virtual_path, &text, m, stack, SourceLoc{});
+  return build_spec(m, virtual_path);
+}
+
+}  // namespace kanegen::gen

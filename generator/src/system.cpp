@@ -1,0 +1,508 @@
+// ModelSpec -> System: resolve every name, parse every expression, check the kinematic tree.
+#include "kanegen/gen/system.h"
+
+#include <functional>
+#include <regex>
+#include <set>
+
+#include <fmt/format.h>
+
+namespace kanegen::gen {
+namespace {
+
+using GiNaC::ex;
+using GiNaC::symbol;
+
+// what an expression may depend on
+enum Dep : unsigned {
+  kParam = 1, kQ = 2, kU = 4, kT = 8, kInput = 16, kUdot = 32, kOutput = 64,
+  kStatic = kParam,                              // masses, inertias, gravity
+  kGeometry = kParam | kQ | kT,                  // positions and angles
+  kKinematic = kParam | kQ | kU | kT,            // q' = G(q, u)
+  kLoad = kParam | kQ | kU | kT | kInput,        // forces and torques
+  kAny = kLoad | kUdot | kOutput,                // outputs
+};
+
+const std::set<std::string> kReserved = {
+    "t", "Pi", "I", "Euler", "Catalan", "sin", "cos", "tan", "exp", "log", "sqrt", "abs", "asin", "acos",
+    "atan", "atan2", "sinh", "cosh", "tanh", "step", "pow", "kinetic_energy", "gravity_energy",
+    // C++ words a generated name could collide with
+    "q", "u", "r", "p", "y", "M", "F", "udot", "qdot", "double", "const", "int", "return", "if", "else",
+    "for", "while", "auto", "static", "void", "struct", "class", "namespace", "std", "new", "delete"};
+
+class Builder {
+ public:
+  explicit Builder(const ModelSpec& spec) : spec_(spec) {}
+
+  System build() {
+    sys_.name = spec_.name;
+    sys_.description = spec_.description;
+    sys_.source = spec_.file;
+    sys_.files = spec_.files;
+    check_identifier(spec_.name, SourceLoc{spec_.file, 1, 1}, "model name");
+    declare_scalars();
+    declare_places();
+    build_tree();
+    build_loads();
+    build_outputs();
+    check_coordinates_used();
+    return std::move(sys_);
+  }
+
+ private:
+  // ---- names -------------------------------------------------------------------------------
+  void check_identifier(const std::string& name, const SourceLoc& loc, const std::string& what) {
+    static const std::regex id("[A-Za-z_][A-Za-z0-9_]*");
+    static const std::regex temp("z[0-9]+");
+    if (!std::regex_match(name, id))
+      throw ModelError(loc, fmt::format("{} '{}' is not a valid name (letters, digits, _; not starting with a digit)",
+                                        what, name));
+    if (kReserved.count(name) || std::regex_match(name, temp))
+      throw ModelError(loc, fmt::format("{} '{}': the name is reserved", what, name));
+  }
+
+  void declare_symbol(const std::string& name, const SourceLoc& loc, const std::string& what, Dep dep,
+                      const ex& value, bool checked = false) {
+    if (!checked) check_identifier(name, loc, what);
+    auto it = scalar_loc_.find(name);
+    if (it != scalar_loc_.end())
+      throw ModelError(loc, fmt::format("duplicate name '{}' ({}; first declared at {})", name, what, it->second.str()));
+    scalar_loc_[name] = loc;
+    table_[name] = value;
+    dep_of_[name] = dep;
+  }
+
+  // parse text; every symbol must be declared and allowed in this context
+  ex parse(const ExprText& x, unsigned allowed, const std::string& what) {
+    GiNaC::symtab tab;
+    for (auto& [n, v] : table_)
+      if ((dep_of_[n] & allowed) || dep_of_[n] == 0) tab[n] = v;
+    GiNaC::parser reader(tab, true);
+    ex e;
+    try {
+      e = reader(x.text);
+    } catch (const GiNaC::parse_error& err) {
+      SourceLoc l = x.loc;
+      l.column += 1 + static_cast<int>(err.column);
+      throw ModelError(l, fmt::format("{}: cannot parse \"{}\": {}", what, x.text, clean(err.what())));
+    } catch (const std::exception& err) {
+      std::string msg = err.what();
+      std::smatch m;
+      static const std::regex unknown("symbol \"([^\"]*)\" not found");
+      if (std::regex_search(msg, m, unknown)) {
+        std::string name = m[1];
+        auto it = dep_of_.find(name);
+        if (it != dep_of_.end())
+          throw ModelError(x.loc, fmt::format("{} may not depend on {} '{}'", what, dep_name(it->second), name));
+        throw ModelError(x.loc, fmt::format("{}: unknown symbol '{}' in \"{}\"", what, name, x.text));
+      }
+      throw ModelError(x.loc, fmt::format("{}: cannot parse \"{}\": {}", what, x.text, clean(msg)));
+    }
+    return e;
+  }
+  static std::string clean(std::string s) {
+    while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
+    return s;
+  }
+  static std::string dep_name(unsigned d) {
+    switch (d) {
+      case kParam: return "parameter";
+      case kQ: return "coordinate";
+      case kU: return "speed";
+      case kT: return "time";
+      case kInput: return "input";
+      case kUdot: return "acceleration";
+      case kOutput: return "output";
+      default: return "symbol";
+    }
+  }
+  Vec3 parse3(const Vec3Text& v, unsigned allowed, const std::string& what) {
+    return {parse(v[0], allowed, what), parse(v[1], allowed, what), parse(v[2], allowed, what)};
+  }
+
+  void declare_scalars() {
+    table_["t"] = sys_.t;
+    dep_of_["t"] = kT;
+    for (const auto& c : spec_.constants) {
+      ex v = parse(c.value, 0, fmt::format("constant '{}'", c.name)).evalf();
+      if (!GiNaC::is_a<GiNaC::numeric>(v))
+        throw ModelError(c.value.loc, fmt::format("constant '{}' must be a number or an expression of numbers and "
+                                                  "earlier constants", c.name));
+      declare_symbol(c.name, c.loc, "constant", Dep(0), v);
+    }
+    for (const auto& p : spec_.parameters) {
+      symbol s(p.name);
+      declare_symbol(p.name, p.loc, "parameter", kParam, s);
+      sys_.p.push_back(s);
+      sys_.p_names.push_back(p.name);
+      sys_.p_units.push_back(p.unit);
+      sys_.p_defaults.push_back(p.value);
+    }
+    if (spec_.coordinates.empty())
+      throw ModelError(SourceLoc{spec_.file, 1, 1}, "the model has no [[coordinate]]: nothing can move");
+    for (const auto& c : spec_.coordinates) {
+      symbol q(c.name), u(c.speed), ud(c.speed + "_dot");
+      declare_symbol(c.name, c.loc, "coordinate", kQ, q);
+      declare_symbol(c.speed, c.loc, "speed", kU, u);
+      declare_symbol(c.speed + "_dot", c.loc, "acceleration", kUdot, ud);
+      sys_.q.push_back(q);
+      sys_.u.push_back(u);
+      sys_.udot.push_back(ud);
+      sys_.q_names.push_back(c.name);
+      sys_.u_names.push_back(c.speed);
+      sys_.q_initial.push_back(c.initial);
+      sys_.u_initial.push_back(c.initial_speed);
+      q_index_[c.name] = static_cast<int>(sys_.q.size()) - 1;
+    }
+    for (const auto& r : spec_.inputs) {
+      symbol s(r.name);
+      declare_symbol(r.name, r.loc, "input", kInput, s);
+      sys_.r.push_back(s);
+      sys_.r_names.push_back(r.name);
+    }
+    for (size_t i = 0; i < spec_.coordinates.size(); ++i) {
+      const auto& c = spec_.coordinates[i];
+      sys_.qdot.push_back(c.qdot.empty() ? ex(sys_.u[i])
+                                         : parse(c.qdot, kKinematic, fmt::format("qdot of coordinate '{}'", c.name)));
+    }
+    if (spec_.gravity) {
+      sys_.gravity = parse3(*spec_.gravity, kStatic, "gravity");
+    } else {
+      sys_.gravity = {0, 0, 0};
+    }
+  }
+
+  // ---- frames, bodies, points ----------------------------------------------------------------
+  void declare_place(const std::string& name, const SourceLoc& loc, const std::string& what) {
+    check_identifier(name, loc, what);
+    auto it = place_loc_.find(name);
+    if (it != place_loc_.end())
+      throw ModelError(loc, fmt::format("duplicate name '{}' ({}; first declared at {})", name, what, it->second.str()));
+    place_loc_[name] = loc;
+  }
+
+  void declare_places() {
+    declare_place(spec_.newtonian, SourceLoc{spec_.file, 1, 1}, "newtonian frame");
+    for (size_t i = 0; i < spec_.bodies.size(); ++i) {
+      declare_place(spec_.bodies[i].name, spec_.bodies[i].loc, "body");
+      body_spec_[spec_.bodies[i].name] = static_cast<int>(i);
+    }
+    for (size_t i = 0; i < spec_.frames.size(); ++i) {
+      declare_place(spec_.frames[i].name, spec_.frames[i].loc, "frame");
+      frame_spec_[spec_.frames[i].name] = static_cast<int>(i);
+    }
+    for (size_t i = 0; i < spec_.points.size(); ++i) {
+      const auto& p = spec_.points[i];
+      check_identifier(p.name, p.loc, "point");
+      if (point_spec_.count(p.name) || place_loc_.count(p.name))
+        throw ModelError(p.loc, fmt::format("duplicate name '{}' (point)", p.name));
+      point_spec_[p.name] = static_cast<int>(i);
+    }
+    for (size_t i = 0; i < spec_.joints.size(); ++i) {
+      const auto& j = spec_.joints[i];
+      check_identifier(j.name, j.loc, "joint");
+      if (!body_spec_.count(j.child)) {
+        if (j.child == spec_.newtonian)
+          throw ModelError(j.loc, fmt::format("joint '{}': the newtonian frame '{}' cannot be a child", j.name, j.child));
+        throw ModelError(j.loc, fmt::format("joint '{}': child '{}' is not a body", j.name, j.child));
+      }
+      if (!body_spec_.count(j.parent) && j.parent != spec_.newtonian)
+        throw ModelError(j.loc, fmt::format("joint '{}': parent '{}' is neither a body nor the newtonian frame '{}'",
+                                            j.name, j.parent, spec_.newtonian));
+      auto it = joint_of_child_.find(j.child);
+      if (it != joint_of_child_.end())
+        throw ModelError(j.loc, fmt::format("joint '{}' closes a loop: body '{}' already has parent joint '{}' "
+                                            "(closed kinematic loops are not supported)",
+                                            j.name, j.child, spec_.joints[it->second].name));
+      joint_of_child_[j.child] = static_cast<int>(i);
+    }
+    sys_.frames.push_back(Frame{spec_.newtonian, -1, {}, 0});
+    sys_.points.push_back(Point{"O", 0, -1, {0, 0, 0}});
+    frame_index_[spec_.newtonian] = 0;
+  }
+
+  int add_point(const std::string& name, int frame, int base, const Vec3& s) {
+    sys_.points.push_back(Point{name, frame, base, s});
+    return static_cast<int>(sys_.points.size()) - 1;
+  }
+
+  std::vector<SimpleRotation> rotations(const std::vector<RotationSpec>& rs, const std::string& what) {
+    std::vector<SimpleRotation> out;
+    for (const auto& r : rs) out.push_back(SimpleRotation{r.axis - 'x', parse(r.angle, kGeometry, what)});
+    return out;
+  }
+
+  ex coordinate(const std::string& name, const SourceLoc& loc, const std::string& what) {
+    auto it = q_index_.find(name);
+    if (it == q_index_.end()) throw ModelError(loc, fmt::format("{}: '{}' is not a coordinate", what, name));
+    return sys_.q[it->second];
+  }
+
+  // frame index of a body, [[frame]] or the newtonian frame, building it (and its ancestors) on demand
+  int resolve_frame(const std::string& name, const SourceLoc& where) {
+    auto f = frame_index_.find(name);
+    if (f != frame_index_.end()) return f->second;
+    if (!visiting_.insert(name).second)
+      throw ModelError(where, fmt::format("'{}' is its own ancestor: the frames/joints form a loop", name));
+    int idx;
+    if (frame_spec_.count(name)) {
+      const FrameSpec& fs = spec_.frames[frame_spec_[name]];
+      if (!place_loc_.count(fs.parent))
+        throw ModelError(fs.loc, fmt::format("frame '{}': parent '{}' is not a body or frame", name, fs.parent));
+      int parent = resolve_frame(fs.parent, fs.loc);
+      sys_.frames.push_back(
+          Frame{name, parent, rotations(fs.rotations, fmt::format("frame '{}' rotation", name)), sys_.frames[parent].origin});
+      idx = static_cast<int>(sys_.frames.size()) - 1;
+    } else if (body_spec_.count(name)) {
+      auto j = joint_of_child_.find(name);
+      if (j == joint_of_child_.end())
+        throw ModelError(spec_.bodies[body_spec_[name]].loc,
+                         fmt::format("body '{}' is not connected: no joint has it as child", name));
+      idx = build_joint(spec_.joints[j->second]);
+    } else {
+      throw ModelError(where, fmt::format("'{}' is not a body or frame", name));
+    }
+    visiting_.erase(name);
+    frame_index_[name] = idx;
+    return idx;
+  }
+
+  // the joint's point on its parent: (base point, offset vector in the parent frame)
+  std::pair<int, Vec3> joint_location(const JointSpec& j, int parent_frame) {
+    if (!j.location.point.empty()) {
+      int pt = resolve_point(j.location.point, j.location.loc);
+      return {pt, Vec3{0, 0, 0}};
+    }
+    return {sys_.frames[parent_frame].origin,
+            parse3(j.location.vector, kGeometry, fmt::format("joint '{}' location", j.name))};
+  }
+
+  int build_joint(const JointSpec& j) {
+    int parent = resolve_frame(j.parent, j.loc);
+    std::string what = fmt::format("joint '{}'", j.name);
+    auto [base, offset] = joint_location(j, parent);
+    std::vector<SimpleRotation> rot = rotations(j.rotations, what + " rotation");
+    Vec3 trans{0, 0, 0};
+    int ax = j.axis - 'x';
+    int a = (ax + 1) % 3, b = (ax + 2) % 3;  // the in-plane axes normal to `axis`
+    auto motion = [&]() { return parse(j.motion, kGeometry, what + (j.type == JointType::slider ? " distance" : " angle")); };
+    std::vector<std::pair<int, ex>> spring_dirs;  // compliant: axis and coordinate per spring
+    switch (j.type) {
+      case JointType::pin:
+        rot.push_back({ax, motion()});
+        break;
+      case JointType::slider:
+        trans[ax] = motion();
+        break;
+      case JointType::planar:
+        trans[a] = coordinate(j.coordinates[0], j.loc, what);
+        trans[b] = coordinate(j.coordinates[1], j.loc, what);
+        rot.push_back({ax, coordinate(j.coordinates[2], j.loc, what)});
+        break;
+      case JointType::weld:
+        break;
+      case JointType::spherical:
+        for (int k = 0; k < 3; ++k) rot.push_back({j.sequence[k] - 'x', coordinate(j.coordinates[k], j.loc, what)});
+        break;
+      case JointType::compliant: {
+        rot.push_back({ax, motion()});
+        if (j.translation.size() == 2) {
+          spring_dirs = {{a, coordinate(j.translation[0], j.loc, what)}, {b, coordinate(j.translation[1], j.loc, what)}};
+        } else {
+          spring_dirs = {{j.translation_axis - 'x', coordinate(j.translation[0], j.loc, what)}};
+        }
+        for (auto& [axis, c] : spring_dirs) trans[axis] = trans[axis] + c;
+        break;
+      }
+    }
+    // the child's origin moves with the parent frame, offset by location + translation
+    Vec3 s{offset[0] + trans[0], offset[1] + trans[1], offset[2] + trans[2]};
+    int origin = add_point(j.child + ".origin", parent, base, s);
+    sys_.frames.push_back(Frame{j.child, parent, rot, origin});
+    int child = static_cast<int>(sys_.frames.size()) - 1;
+    // compliant: spring-damper between the two joint points, along the parent's axes
+    if (j.type == JointType::compliant) {
+      int parent_pt = base;
+      if (j.location.point.empty()) parent_pt = add_point(j.name + ".parent_point", parent, base, offset);
+      Vec3 f{0, 0, 0};
+      for (size_t k = 0; k < spring_dirs.size(); ++k)
+        f[spring_dirs[k].first] = parse(j.spring[k], kLoad, what + " spring");
+      sys_.forces.push_back(Force{j.name + ".spring", origin, parent, parent_pt, f});
+    }
+    return child;
+  }
+
+  int resolve_point(const std::string& name, const SourceLoc& where) {
+    auto it = point_index_.find(name);
+    if (it != point_index_.end()) return it->second;
+    auto sp = point_spec_.find(name);
+    if (sp == point_spec_.end()) throw ModelError(where, fmt::format("unknown point '{}'", name));
+    const PointSpec& ps = spec_.points[sp->second];
+    if (!place_loc_.count(ps.body))
+      throw ModelError(ps.loc, fmt::format("point '{}': '{}' is not a body or frame", name, ps.body));
+    if (!visiting_.insert("point:" + name).second)
+      throw ModelError(ps.loc, fmt::format("point '{}' depends on itself through joint locations", name));
+    int frame = resolve_frame(ps.body, ps.loc);
+    Vec3 s = parse3(ps.position, kGeometry, fmt::format("point '{}' position", name));
+    int idx = add_point(name, frame, sys_.frames[frame].origin, s);
+    visiting_.erase("point:" + name);
+    point_index_[name] = idx;
+    return idx;
+  }
+
+  void build_tree() {
+    for (const auto& b : spec_.bodies) resolve_frame(b.name, b.loc);
+    for (const auto& f : spec_.frames) resolve_frame(f.name, f.loc);
+    for (const auto& p : spec_.points) resolve_point(p.name, p.loc);
+    for (const auto& b : spec_.bodies) {
+      std::string what = fmt::format("body '{}'", b.name);
+      Body body;
+      body.name = b.name;
+      body.frame = frame_index_[b.name];
+      body.mass = parse(b.mass, kStatic, what + " mass");
+      Vec3 c = parse3(b.mass_centre, kGeometry, what + " mass centre");
+      body.mass_centre = add_point(b.name + ".mass_centre", body.frame, sys_.frames[body.frame].origin, c);
+      ex in[6];
+      for (int k = 0; k < 6; ++k) in[k] = parse(b.inertia[k], kStatic, what + " inertia");
+      body.inertia = {{{in[0], in[3], in[5]}, {in[3], in[1], in[4]}, {in[5], in[4], in[2]}}};
+      sys_.bodies.push_back(body);
+      body_index_[b.name] = static_cast<int>(sys_.bodies.size()) - 1;
+    }
+  }
+
+  // ---- loads ---------------------------------------------------------------------------------
+  int frame_ref(const std::string& name, const SourceLoc& loc, const std::string& what) {
+    if (!place_loc_.count(name)) throw ModelError(loc, fmt::format("{}: '{}' is not a body or frame", what, name));
+    return frame_index_.at(name);
+  }
+
+  void build_loads() {
+    for (const auto& f : spec_.forces) {
+      std::string what = fmt::format("force '{}'", f.name);
+      Force F{f.name, resolve_point(f.point, f.loc), frame_ref(f.frame, f.loc, what), -1,
+              parse3(f.vector, kLoad, what)};
+      if (!f.reaction.empty()) F.reaction = resolve_point(f.reaction, f.loc);
+      sys_.forces.push_back(F);
+    }
+    for (const auto& t : spec_.torques) {
+      std::string what = fmt::format("torque '{}'", t.name);
+      Torque T{t.name, frame_ref(t.body, t.loc, what), frame_ref(t.frame, t.loc, what), -1,
+               parse3(t.vector, kLoad, what)};
+      if (!t.reaction.empty()) T.reaction = frame_ref(t.reaction, t.loc, what);
+      sys_.torques.push_back(T);
+    }
+    for (const auto& s : spec_.springs) {
+      std::string what = fmt::format("spring '{}'", s.name);
+      sys_.springs.push_back(Spring{s.name, resolve_point(s.points[0], s.loc), resolve_point(s.points[1], s.loc),
+                                    parse(s.stiffness, kLoad, what + " stiffness"),
+                                    parse(s.damping, kLoad, what + " damping"),
+                                    s.rest_length.empty() ? ex(0) : parse(s.rest_length, kLoad, what + " rest length"),
+                                    !s.rest_length.empty()});
+    }
+  }
+
+  // ---- outputs -------------------------------------------------------------------------------
+  void build_outputs() {
+    using K = Output::Kind;
+    static const std::map<std::string, K> kinds = {
+        {"position", K::point_position}, {"velocity", K::point_velocity},
+        {"acceleration", K::point_acceleration}, {"angular_velocity", K::angular_velocity},
+        {"mass_centre_position", K::com_position}, {"mass_centre_velocity", K::com_velocity},
+        {"mass_centre_acceleration", K::com_acceleration}, {"linear_momentum", K::linear_momentum},
+        {"angular_momentum", K::angular_momentum}, {"kinetic_energy", K::kinetic_energy},
+        {"gravity_energy", K::gravity_energy}};
+    table_["kinetic_energy"] = sys_.kinetic_energy;
+    dep_of_["kinetic_energy"] = kU;
+    table_["gravity_energy"] = sys_.gravity_energy;
+    dep_of_["gravity_energy"] = kQ;
+    std::set<std::string> names;
+    auto add = [&](Output o, const SourceLoc& loc) {
+      if (!names.insert(o.name).second) throw ModelError(loc, fmt::format("duplicate output name '{}'", o.name));
+      sys_.outputs.push_back(o);
+    };
+    for (const auto& o : spec_.outputs) {
+      std::string what = fmt::format("output '{}'", o.name);
+      // an energy output may carry its quantity's name
+      if (o.name != o.quantity || (o.name != "kinetic_energy" && o.name != "gravity_energy"))
+        check_identifier(o.name, o.loc, "output");
+      if (!o.quantity.empty()) {
+        auto k = kinds.find(o.quantity);
+        if (k == kinds.end())
+          throw ModelError(o.loc, fmt::format("{}: unknown quantity '{}'", what, o.quantity));
+        Output base;
+        base.kind = k->second;
+        base.frame = frame_ref(o.frame, o.loc, what);
+        bool needs_point = k->second == K::point_position || k->second == K::point_velocity ||
+                           k->second == K::point_acceleration;
+        if (needs_point) {
+          if (o.point.empty()) throw ModelError(o.loc, fmt::format("{}: '{}' needs a 'point'", what, o.quantity));
+          base.point = resolve_point_or_origin(o.point, o.loc);
+        }
+        if (k->second == K::angular_velocity) {
+          if (o.body.empty()) throw ModelError(o.loc, fmt::format("{}: 'angular_velocity' needs a 'body'", what));
+          base.frame_of = frame_ref(o.body, o.loc, what);
+        }
+        if (k->second == K::kinetic_energy || k->second == K::gravity_energy) {
+          base.name = o.name;
+          add(base, o.loc);
+        } else {
+          for (char c : o.components) {
+            Output oc = base;
+            oc.name = fmt::format("{}_{}", o.name, c);
+            oc.component = c - 'x';
+            add(oc, o.loc);
+          }
+        }
+      } else {
+        Output e;
+        e.name = o.name;
+        e.expr = parse(o.expr, kAny, what);
+        add(e, o.loc);
+      }
+      // later outputs may use this one by name
+      for (size_t i = names_declared_; i < sys_.outputs.size(); ++i) {
+        sys_.outputs[i].sym = symbol(sys_.outputs[i].name);
+        declare_symbol(sys_.outputs[i].name, o.loc, "output", kOutput, sys_.outputs[i].sym, true);
+      }
+      names_declared_ = sys_.outputs.size();
+    }
+  }
+
+  int resolve_point_or_origin(const std::string& name, const SourceLoc& loc) {
+    if (point_spec_.count(name)) return resolve_point(name, loc);
+    if (body_index_.count(name)) return sys_.bodies[body_index_[name]].mass_centre;  // a body: its mass centre
+    throw ModelError(loc, fmt::format("unknown point '{}'", name));
+  }
+
+  void check_coordinates_used() {
+    std::vector<ex> all;
+    for (const auto& f : sys_.frames)
+      for (const auto& r : f.rotations) all.push_back(r.angle);
+    for (const auto& p : sys_.points)
+      for (const auto& c : p.s) all.push_back(c);
+    for (size_t i = 0; i < sys_.q.size(); ++i) {
+      bool used = false;
+      for (const auto& e : all) used = used || e.has(sys_.q[i]);
+      if (!used)
+        throw ModelError(spec_.coordinates[i].loc,
+                         fmt::format("coordinate '{}' is not used by any joint, frame or point", sys_.q_names[i]));
+    }
+  }
+
+
+  const ModelSpec& spec_;
+  System sys_;
+  GiNaC::symtab table_;
+  std::map<std::string, unsigned> dep_of_;
+  std::map<std::string, SourceLoc> scalar_loc_, place_loc_;
+  std::map<std::string, int> q_index_, body_spec_, frame_spec_, point_spec_, joint_of_child_;
+  std::map<std::string, int> frame_index_, point_index_, body_index_;
+  std::set<std::string> visiting_;
+  size_t names_declared_ = 0;
+};
+
+}  // namespace
+
+System build_system(const ModelSpec& spec) { return Builder(spec).build(); }
+
+}  // namespace kanegen::gen

@@ -1,0 +1,61 @@
+/* kanegen generated-model interface (C ABI, stable).
+ *
+ * Every model that kanegen generates defines one `kanegen_model_abi` describing it and the
+ * functions that evaluate it, in the mass-matrix form of PyDy:
+ *
+ *     M(q, p) u' = F(t, q, u, r, p)        q' = G(q, u, t, p)
+ *
+ * q (nq) generalised coordinates, u (nu) generalised speeds, r (nr) specified inputs,
+ * p (np) parameters, y (ny) named outputs. Matrices are row-major, rows and columns in u order.
+ * No function allocates, throws or keeps state; all are safe to call from several threads.
+ *
+ * This header is part of the runtime (permissive licence, see runtime/LICENSE): generated code
+ * includes only this header and <cmath>.
+ */
+#ifndef KANEGEN_MODEL_ABI_H
+#define KANEGEN_MODEL_ABI_H
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define KANEGEN_MODEL_ABI_VERSION 1
+
+typedef struct kanegen_model_abi {
+  int abi_version;          /* KANEGEN_MODEL_ABI_VERSION */
+  const char* name;         /* model name (C identifier) */
+  const char* source;       /* model file it was generated from */
+  const char* source_hash;  /* hash of the generated source text, for caches */
+
+  int nq, nu, nr, np, ny;
+  const char* const* q_names;          /* (nq) */
+  const char* const* u_names;          /* (nu) */
+  const char* const* input_names;      /* (nr) */
+  const char* const* parameter_names;  /* (np) */
+  const char* const* parameter_units;  /* (np) text */
+  const double* parameter_defaults;    /* (np) */
+  const char* const* output_names;     /* (ny) */
+  const double* q_initial;             /* (nq) initial values from the model file */
+  const double* u_initial;             /* (nu) */
+  int outputs_need_udot;               /* 1 when some output depends on u' */
+
+  /* M (nu*nu) and F (nu) at (t, q (nq), u (nu), r (nr), p (np)); M and F share work */
+  void (*mass_matrix_forcing)(double t, const double* q, const double* u, const double* r,
+                              const double* p, double* M, double* F);
+  /* M (nu*nu) only */
+  void (*mass_matrix)(double t, const double* q, const double* p, double* M);
+  /* qdot (nq) = G(q, u, t, p) */
+  void (*kinematics)(double t, const double* q, const double* u, const double* p, double* qdot);
+  /* y (ny) at (t, q, u, udot (nu), r, p) */
+  void (*outputs)(double t, const double* q, const double* u, const double* udot,
+                  const double* r, const double* p, double* y);
+} kanegen_model_abi;
+
+/* every generated shared object exports this symbol, returning its static description */
+typedef const kanegen_model_abi* (*kanegen_model_entry_fn)(void);
+#define KANEGEN_MODEL_ENTRY_SYMBOL "kanegen_model"
+
+#ifdef __cplusplus
+}
+#endif
+#endif

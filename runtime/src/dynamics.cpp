@@ -1,0 +1,51 @@
+#include "kanegen/dynamics.h"
+
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+namespace kanegen {
+
+bool forward_dynamics(const Model& model, Data& d, double t, const double* q, const double* u, const double* r,
+                      const double* p) noexcept {
+  const kanegen_model_abi& abi = model.abi();
+  // M and F share their intermediate quantities
+  abi.mass_matrix_forcing(t, q, u, r, p, d.M.data(), d.F.data());
+  abi.kinematics(t, q, u, p, d.qdot.data());
+  // solve M u' = F (M symmetric: the row-major buffer is its own transpose)
+  d.M_col = d.M;
+  d.llt.compute(d.M_col);
+  if (d.llt.info() != Eigen::Success) return false;
+  d.udot = d.F;
+  d.llt.solveInPlace(d.udot);
+  return true;
+}
+
+bool compute_outputs(const Model& model, Data& d, double t, const double* q, const double* u, const double* r,
+                     const double* p) noexcept {
+  const kanegen_model_abi& abi = model.abi();
+  if (abi.ny == 0) return true;
+  if (abi.outputs_need_udot && !forward_dynamics(model, d, t, q, u, r, p)) return false;
+  abi.outputs(t, q, u, d.udot.data(), r, p, d.y.data());
+  return true;
+}
+
+void forward_dynamics_checked(const Model& model, Data& data, double t, const std::vector<double>& q,
+                              const std::vector<double>& u, const std::vector<double>& r,
+                              const std::vector<double>& p) {
+  auto check = [&](const char* what, size_t got, int want) {
+    if (got != static_cast<size_t>(want))
+      throw std::invalid_argument(fmt::format("forward_dynamics: {} has {} values, model '{}' needs {}", what, got,
+                                              model.name(), want));
+  };
+  check("q", q.size(), model.nq());
+  check("u", u.size(), model.nu());
+  check("r", r.size(), model.nr());
+  check("p", p.size(), model.np());
+  if (data.F.size() != model.nu()) throw std::invalid_argument("forward_dynamics: Data was made for another model");
+  if (!forward_dynamics(model, data, t, q.data(), u.data(), r.data(), p.data()))
+    throw std::runtime_error(fmt::format("forward_dynamics: the mass matrix of '{}' is not positive definite at t = {}",
+                                         model.name(), t));
+}
+
+}  // namespace kanegen

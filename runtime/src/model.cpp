@@ -1,0 +1,49 @@
+#include "kanegen/model.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+namespace kanegen {
+namespace {
+std::vector<std::string> names(const char* const* v, int n) {
+  std::vector<std::string> out;
+  for (int i = 0; i < n; ++i) out.emplace_back(v[i]);
+  return out;
+}
+std::vector<double> values(const double* v, int n) { return n ? std::vector<double>(v, v + n) : std::vector<double>(); }
+}  // namespace
+
+Model::Model(const kanegen_model_abi* abi) : abi_(abi) {
+  if (!abi) throw std::invalid_argument("Model: null model description");
+  if (abi->abi_version != KANEGEN_MODEL_ABI_VERSION)
+    throw std::invalid_argument(fmt::format("Model: model '{}' was generated for ABI version {}, this runtime has {}",
+                                            abi->name ? abi->name : "?", abi->abi_version, KANEGEN_MODEL_ABI_VERSION));
+  name_ = abi->name;
+  q_names_ = names(abi->q_names, abi->nq);
+  u_names_ = names(abi->u_names, abi->nu);
+  input_names_ = names(abi->input_names, abi->nr);
+  parameter_names_ = names(abi->parameter_names, abi->np);
+  output_names_ = names(abi->output_names, abi->ny);
+}
+
+std::vector<double> Model::default_parameters() const { return values(abi_->parameter_defaults, abi_->np); }
+std::vector<double> Model::initial_q() const { return values(abi_->q_initial, abi_->nq); }
+std::vector<double> Model::initial_u() const { return values(abi_->u_initial, abi_->nu); }
+
+int Model::find(const std::vector<std::string>& v, const std::string& n) {
+  auto it = std::find(v.begin(), v.end(), n);
+  return it == v.end() ? -1 : static_cast<int>(it - v.begin());
+}
+
+Data::Data(const Model& m)
+    : M(m.nu(), m.nu()), F(m.nu()), qdot(m.nq()), udot(m.nu()), y(m.ny()), llt(m.nu()), M_col(m.nu(), m.nu()) {
+  M.setZero();
+  F.setZero();
+  qdot.setZero();
+  udot.setZero();
+  y.setZero();
+}
+
+}  // namespace kanegen
