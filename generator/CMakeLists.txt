@@ -10,20 +10,24 @@ add_library(kanegen::generator ALIAS kanegen_generator)
 target_include_directories(kanegen_generator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(kanegen_generator PUBLIC PkgConfig::GINAC fmt::fmt PRIVATE tomlplusplus::tomlplusplus)
 
-# the kanegen command
+# generate + compile + load a model file at run time (CLI, tests, benchmarks)
 set(KANEGEN_JIT_CXX "${CMAKE_CXX_COMPILER}" CACHE STRING "compiler kanegen uses to build models at run time")
+add_library(kanegen_jit cli/jit.cpp)
+add_library(kanegen::jit ALIAS kanegen_jit)
+target_include_directories(kanegen_jit PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+target_compile_definitions(kanegen_jit PRIVATE
+  KANEGEN_JIT_CXX="${KANEGEN_JIT_CXX}"
+  KANEGEN_RUNTIME_INCLUDE_DIR="${PROJECT_SOURCE_DIR}/runtime/include")
+target_link_libraries(kanegen_jit PUBLIC kanegen::generator kanegen::runtime)
+
+# the kanegen command
 add_executable(kanegen
   cli/main.cpp
-  cli/jit.cpp
   cli/cmd_generate.cpp
   cli/cmd_simulate.cpp
   cli/cmd_eval.cpp
   cli/cmd_spectral.cpp
 )
-target_include_directories(kanegen PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli)
-target_compile_definitions(kanegen PRIVATE
-  KANEGEN_JIT_CXX="${KANEGEN_JIT_CXX}"
-  KANEGEN_RUNTIME_INCLUDE_DIR="${PROJECT_SOURCE_DIR}/runtime/include")
-target_link_libraries(kanegen PRIVATE kanegen::generator kanegen::runtime kanegen::signal CLI11::CLI11
+target_link_libraries(kanegen PRIVATE kanegen::jit kanegen::signal CLI11::CLI11 fmt::fmt
   nlohmann_json::nlohmann_json)
 install(TARGETS kanegen)

@@ -468,7 +468,7 @@ class Emitter {
     const auto& used = pr.leaves_used();
     auto locals = [&](const std::vector<std::string>& names, const char* arr, const std::string& suffix) {
       for (size_t i = 0; i < names.size(); ++i)
-        if (used.count(names[i] + suffix)) pre += fmt::format("  const double {}{} = {}[{}];\n", names[i], suffix, arr, i);
+        if (used.count(names[i] + suffix)) pre += fmt::format("  const double {}{} = kg_{}[{}];\n", names[i], suffix, arr, i);
     };
     locals(s_.q_names, "q", "");
     locals(s_.u_names, "u", "");
@@ -488,14 +488,14 @@ class Emitter {
     std::vector<Target> m_targets, mf_targets, g_targets, y_targets;
     for (size_t r = 0; r < nu; ++r)
       for (size_t c = 0; c <= r; ++c) {
-        Target t{fmt::format("M[{}]", r * nu + c), eq_.mass_matrix[r * nu + c], {}};
-        if (c != r) t.also.push_back(fmt::format("M[{}]", c * nu + r));
+        Target t{fmt::format("kg_M[{}]", r * nu + c), eq_.mass_matrix[r * nu + c], {}};
+        if (c != r) t.also.push_back(fmt::format("kg_M[{}]", c * nu + r));
         m_targets.push_back(t);
       }
     mf_targets = m_targets;
-    for (size_t r = 0; r < nu; ++r) mf_targets.push_back({fmt::format("F[{}]", r), eq_.forcing[r], {}});
-    for (size_t i = 0; i < nq; ++i) g_targets.push_back({fmt::format("qdot[{}]", i), eq_.kinematics[i], {}});
-    for (size_t i = 0; i < ny; ++i) y_targets.push_back({fmt::format("y[{}]", i), eq_.outputs[i], {}});
+    for (size_t r = 0; r < nu; ++r) mf_targets.push_back({fmt::format("kg_F[{}]", r), eq_.forcing[r], {}});
+    for (size_t i = 0; i < nq; ++i) g_targets.push_back({fmt::format("kg_qdot[{}]", i), eq_.kinematics[i], {}});
+    for (size_t i = 0; i < ny; ++i) y_targets.push_back({fmt::format("kg_y[{}]", i), eq_.outputs[i], {}});
 
     std::set<std::string> y_leaves;
     std::string mf = function_body(mf_targets);
@@ -529,19 +529,19 @@ class Emitter {
     src << "#include <cmath>\n\n#include \"kanegen/model_abi.h\"\n\n";
     src << "namespace {\n\n";
     src << "// M (nu*nu, row-major) and F (nu)\n";
-    src << "void mass_matrix_forcing(double t, const double* q, const double* u, const double* r, const double* p,\n"
-           "                         double* M, double* F) {\n";
-    src << "  (void)t; (void)q; (void)u; (void)r; (void)p;\n" << mf << "}\n\n";
+    src << "void mass_matrix_forcing(double t, const double* kg_q, const double* kg_u, const double* kg_r,\n"
+           "                         const double* kg_p, double* kg_M, double* kg_F) {\n";
+    src << "  (void)t; (void)kg_q; (void)kg_u; (void)kg_r; (void)kg_p;\n" << mf << "}\n\n";
     src << "// M (nu*nu, row-major)\n";
-    src << "void mass_matrix(double t, const double* q, const double* p, double* M) {\n";
-    src << "  (void)t; (void)q; (void)p;\n" << m << "}\n\n";
+    src << "void mass_matrix(double t, const double* kg_q, const double* kg_p, double* kg_M) {\n";
+    src << "  (void)t; (void)kg_q; (void)kg_p;\n" << m << "}\n\n";
     src << "// qdot (nq) = G(q, u, t, p)\n";
-    src << "void kinematics(double t, const double* q, const double* u, const double* p, double* qdot) {\n";
-    src << "  (void)t; (void)q; (void)u; (void)p;\n" << g << "}\n\n";
+    src << "void kinematics(double t, const double* kg_q, const double* kg_u, const double* kg_p, double* kg_qdot) {\n";
+    src << "  (void)t; (void)kg_q; (void)kg_u; (void)kg_p;\n" << g << "}\n\n";
     src << "// y (ny)\n";
-    src << "void outputs(double t, const double* q, const double* u, const double* udot, const double* r,\n"
-           "             const double* p, double* y) {\n";
-    src << "  (void)t; (void)q; (void)u; (void)udot; (void)r; (void)p;" << (ny ? "\n" : " (void)y;\n") << y << "}\n\n";
+    src << "void outputs(double t, const double* kg_q, const double* kg_u, const double* kg_udot, const double* kg_r,\n"
+           "             const double* kg_p, double* kg_y) {\n";
+    src << "  (void)t; (void)kg_q; (void)kg_u; (void)kg_udot; (void)kg_r; (void)kg_p;" << (ny ? "\n" : " (void)kg_y;\n") << y << "}\n\n";
     // metadata
     src << string_array("q_names", s_.q_names) << string_array("u_names", s_.u_names)
         << string_array("input_names", s_.r_names) << string_array("parameter_names", s_.p_names)

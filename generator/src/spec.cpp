@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <list>
 #include <map>
 #include <set>
 #include <sstream>
@@ -36,17 +37,38 @@ SourceLoc loc_of(const toml::node& n, const std::string& fallback_file) {
   return l;
 }
 
-// one named element of some kind, as merged so far
+// one named element of some kind, as merged so far: its fields point into the parsed files
+// (which Merged keeps alive), so every value keeps its source position
 struct Element {
   std::string kind, name;
-  toml::table table;
+  std::vector<std::pair<std::string, const toml::node*>> fields;
   SourceLoc loc;
+
+  const toml::node* get(const std::string& key) const {
+    for (const auto& [k, n] : fields)
+      if (k == key) return n;
+    return nullptr;
+  }
+  void set(const std::string& key, const toml::node* n) {
+    for (auto& [k, v] : fields)
+      if (k == key) {
+        v = n;
+        return;
+      }
+    fields.emplace_back(key, n);
+  }
+  static std::vector<std::pair<std::string, const toml::node*>> of(const toml::table& t) {
+    std::vector<std::pair<std::string, const toml::node*>> f;
+    for (auto&& [k, v] : t) f.emplace_back(std::string(k.str()), &v);
+    return f;
+  }
 };
 
 struct Merged {
   std::map<std::string, std::vector<Element>> by_kind;  // kind -> elements in order
-  toml::table top;                                      // scalar top-level keys
+  std::map<std::string, const toml::node*> top;         // scalar top-level keys
   std::vector<std::string> files;
+  std::list<toml::table> roots;                         // every parsed file, alive to the end
 };
 
 // typed field access with "file:line:col: what" errors
@@ -54,7 +76,7 @@ class Fields {
  public:
   Fields(const Element& e) : e_(e) {}
 
-  const toml::node* node(const std::string& key) const { return e_.table.get(key); }
+  const toml::node* node(const std::string& key) const { return e_.get(key); }
   SourceLoc loc(const std::string& key) const {
     const toml::node* n = node(key);
     return n ? loc_of(*n, e_.loc.file) : e_.loc;
@@ -180,10 +202,8 @@ class Fields {
   void only(std::initializer_list<const char*> keys) const {
     std::set<std::string> ok(keys.begin(), keys.end());
     ok.insert({"name", "override", "replace", "description"});
-    for (auto&& [k, v] : e_.table) {
-      if (!ok.count(std::string(k.str())))
-        throw ModelError(loc_of(v, e_.loc.file),
-                         fmt::format("{} '{}': unknown key '{}'", e_.kind, e_.name, std::string(k.str())));
+    for (const auto& [k, v] : e_.fields) {
+      if (!ok.count(k)) throw ModelError(loc_of(*v, e_.loc.file), fmt::format("{} '{}': unknown key '{}'", e_.kind, e_.name, k));
     }
   }
 
@@ -221,7 +241,7 @@ void merge_table(const toml::table& root, const std::string& path, Merged& m, st
     if (!is_kind && !kTop.count(key))
       throw ModelError(loc_of(v, path), fmt::format("unknown top-level key '{}' (element kinds are written "
                                                     "[[parameter]], [[body]], ...)", key));
-    if (!is_kind && key != "include" && key != "remove") m.top.insert_or_assign(key, v);
+    if (!is_kind && key != "include" && key != "remove") m.top[key] = &v;
   }
 
   // elements: add, override (merge fields) or replace, by kind and name
@@ -249,11 +269,11 @@ void merge_table(const toml::table& root, const std::string& path, Merged& m, st
         if (ov || rp)
           throw ModelError(l, fmt::format("{} '{}' is marked {} but no included file defines it", kind, name,
                                           ov ? "override" : "replace"));
-        list.push_back(Element{kind, name, t, l});
+        list.push_back(Element{kind, name, Element::of(t), l});
       } else if (ov) {
-        for (auto&& [k, v] : t) it->table.insert_or_assign(k, v);
+        for (auto&& [k, v] : t) it->set(std::string(k.str()), &v);
       } else if (rp) {
-        it->table = t;
+        it->fields = Element::of(t);
         it->loc = l;
       } else {
         throw ModelError(l, fmt::format("duplicate {} name '{}' (first defined at {}); write override = true or "
@@ -288,7 +308,8 @@ void merge_file(const std::string& path, const std::string* text, Merged& m, std
                 const SourceLoc& included_from) {
   if (std::find(stack.begin(), stack.end(), path) != stack.end())
     throw ModelError(included_from, fmt::format("'{}' includes itself (through {})", path, stack.back()));
-  toml::table root;
+  m.roots.emplace_back();
+  toml::table& root = m.roots.back();
   try {
     if (text) {
       root = toml::parse(*text, path);
@@ -351,11 +372,17 @@ ModelSpec build_spec(Merged& m, const std::string& path) {
   s.file = path;
   s.files = m.files;
   s.name = fs::path(path).stem().string();
-  if (auto v = m.top["name"].value<std::string>()) s.name = *v;
-  if (auto v = m.top["description"].value<std::string>()) s.description = *v;
-  if (auto v = m.top["newtonian"].value<std::string>()) s.newtonian = *v;
-  if (const toml::node* g = m.top.get("gravity")) {
-    Element e{"model", s.name, toml::table{{"gravity", *g}}, loc_of(*g, path)};
+  auto top_string = [&](const char* key, std::string& out) {
+    auto it = m.top.find(key);
+    if (it == m.top.end()) return;
+    if (!it->second->is_string()) throw ModelError(loc_of(*it->second, path), fmt::format("'{}' must be a string", key));
+    out = std::string(*it->second->as_string());
+  };
+  top_string("name", s.name);
+  top_string("description", s.description);
+  top_string("newtonian", s.newtonian);
+  if (auto it = m.top.find("gravity"); it != m.top.end()) {
+    Element e{"model", s.name, {{"gravity", it->second}}, loc_of(*it->second, path)};
     s.gravity = Fields(e).vec3("gravity");
   }
 
@@ -411,7 +438,7 @@ ModelSpec build_spec(Merged& m, const std::string& path) {
       const toml::node* in = f.node("inertia");
       if (!in->is_table())
         throw ModelError(f.loc("inertia"), fmt::format("body '{}': 'inertia' must be a table {{ xx = ..., ... }}", e.name));
-      Element sub{"body", e.name, *in->as_table(), f.loc("inertia")};
+      Element sub{"body", e.name, Element::of(*in->as_table()), f.loc("inertia")};
       Fields fi(sub);
       for (auto&& [k, v] : *in->as_table()) {
         std::string key(k.str());

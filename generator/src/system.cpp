@@ -27,7 +27,7 @@ const std::set<std::string> kReserved = {
     "t", "Pi", "I", "Euler", "Catalan", "sin", "cos", "tan", "exp", "log", "sqrt", "abs", "asin", "acos",
     "atan", "atan2", "sinh", "cosh", "tanh", "step", "pow", "kinetic_energy", "gravity_energy",
     // C++ words a generated name could collide with
-    "q", "u", "r", "p", "y", "M", "F", "udot", "qdot", "double", "const", "int", "return", "if", "else",
+    "double", "const", "int", "return", "if", "else",
     "for", "while", "auto", "static", "void", "struct", "class", "namespace", "std", "new", "delete"};
 
 class Builder {
@@ -57,7 +57,7 @@ class Builder {
     if (!std::regex_match(name, id))
       throw ModelError(loc, fmt::format("{} '{}' is not a valid name (letters, digits, _; not starting with a digit)",
                                         what, name));
-    if (kReserved.count(name) || std::regex_match(name, temp))
+    if (kReserved.count(name) || std::regex_match(name, temp) || name.rfind("kg_", 0) == 0)
       throw ModelError(loc, fmt::format("{} '{}': the name is reserved", what, name));
   }
 
@@ -101,6 +101,8 @@ class Builder {
     return e;
   }
   static std::string clean(std::string s) {
+    static const std::regex prefix("^GiNaC: parse error at line [0-9]+, column [0-9]+: ");
+    s = std::regex_replace(s, prefix, "");
     while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
     return s;
   }

@@ -1,0 +1,91 @@
+// generated from models/mass_spring_damper/mass_spring_damper.toml by kanegen 0.1.0 — do not edit.
+// Regenerate with: kanegen generate models/mass_spring_damper/mass_spring_damper.toml -o DIR (the build does this when the model changes).
+//
+// model mass_spring_damper: block on a frictionless rail along x, linear spring-damper to N's origin, external force
+//   M(q, p) u' = F(t, q, u, r, p),  q' = G(q, u, t, p)
+//   q (1): x
+//   u (1): v
+//   r (1): F_ext
+//   p (4): m k c g
+//   y (6): block_x acceleration kinetic_energy gravity_energy spring_energy energy
+// source hash: 3ce2deaa1a7a04c2
+
+#include <cmath>
+
+#include "kanegen/model_abi.h"
+
+namespace {
+
+// M (nu*nu, row-major) and F (nu)
+void mass_matrix_forcing(double t, const double* kg_q, const double* kg_u, const double* kg_r,
+                         const double* kg_p, double* kg_M, double* kg_F) {
+  (void)t; (void)kg_q; (void)kg_u; (void)kg_r; (void)kg_p;
+  const double x = kg_q[0];
+  const double v = kg_u[0];
+  const double F_ext = kg_r[0];
+  const double m = kg_p[0];
+  const double k = kg_p[1];
+  const double c = kg_p[2];
+  kg_M[0] = m;
+  kg_F[0] = -(x*k + v*c - F_ext);
+}
+
+// M (nu*nu, row-major)
+void mass_matrix(double t, const double* kg_q, const double* kg_p, double* kg_M) {
+  (void)t; (void)kg_q; (void)kg_p;
+  const double m = kg_p[0];
+  kg_M[0] = m;
+}
+
+// qdot (nq) = G(q, u, t, p)
+void kinematics(double t, const double* kg_q, const double* kg_u, const double* kg_p, double* kg_qdot) {
+  (void)t; (void)kg_q; (void)kg_u; (void)kg_p;
+  const double v = kg_u[0];
+  kg_qdot[0] = v;
+}
+
+// y (ny)
+void outputs(double t, const double* kg_q, const double* kg_u, const double* kg_udot, const double* kg_r,
+             const double* kg_p, double* kg_y) {
+  (void)t; (void)kg_q; (void)kg_u; (void)kg_udot; (void)kg_r; (void)kg_p;
+  const double x = kg_q[0];
+  const double v = kg_u[0];
+  const double v_dot = kg_udot[0];
+  const double m = kg_p[0];
+  const double k = kg_p[1];
+  kg_y[0] = x;
+  kg_y[1] = v_dot;
+  const double z0 = v*v*m;
+  kg_y[2] = 0.5*z0;
+  kg_y[3] = 0.0;
+  const double z1 = x*x*k;
+  kg_y[4] = 0.5*z1;
+  kg_y[5] = 0.5*(z1 + z0);
+}
+
+const char* const q_names[] = {"x"};
+const char* const u_names[] = {"v"};
+const char* const input_names[] = {"F_ext"};
+const char* const parameter_names[] = {"m", "k", "c", "g"};
+const char* const parameter_units[] = {"kg", "N/m", "N s/m", "m/s^2"};
+const double parameter_defaults[] = {2, 50, 0.5, 9.8100000000000005};
+const char* const output_names[] = {"block_x", "acceleration", "kinetic_energy", "gravity_energy", "spring_energy", "energy"};
+const double q_initial[] = {0.10000000000000001};
+const double u_initial[] = {0};
+
+const kanegen_model_abi model_abi = {
+    KANEGEN_MODEL_ABI_VERSION, "mass_spring_damper", "models/mass_spring_damper/mass_spring_damper.toml", "3ce2deaa1a7a04c2",
+    1, 1, 1, 4, 6,
+    q_names, u_names, input_names, parameter_names, parameter_units, parameter_defaults, output_names,
+    q_initial, u_initial, 1,
+    mass_matrix_forcing, mass_matrix, kinematics, outputs,
+};
+
+}  // namespace
+
+extern "C" const kanegen_model_abi* kanegen_model_mass_spring_damper(void) { return &model_abi; }
+#ifdef KANEGEN_MODEL_SHARED
+extern "C" __attribute__((visibility("default"))) const kanegen_model_abi* kanegen_model(void) {
+  return &model_abi;
+}
+#endif

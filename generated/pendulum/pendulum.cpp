@@ -1,0 +1,98 @@
+// generated from models/pendulum/pendulum.toml by kanegen 0.1.0 — do not edit.
+// Regenerate with: kanegen generate models/pendulum/pendulum.toml -o DIR (the build does this when the model changes).
+//
+// model pendulum: point mass m on a massless rod of length l, pinned at N's origin about z
+//   M(q, p) u' = F(t, q, u, r, p),  q' = G(q, u, t, p)
+//   q (1): q1
+//   u (1): u1
+//   r (0):
+//   p (3): m l g
+//   y (5): bob_x bob_y kinetic_energy gravity_energy energy
+// source hash: 7e05d3c13cf853ba
+
+#include <cmath>
+
+#include "kanegen/model_abi.h"
+
+namespace {
+
+// M (nu*nu, row-major) and F (nu)
+void mass_matrix_forcing(double t, const double* kg_q, const double* kg_u, const double* kg_r,
+                         const double* kg_p, double* kg_M, double* kg_F) {
+  (void)t; (void)kg_q; (void)kg_u; (void)kg_r; (void)kg_p;
+  const double q1 = kg_q[0];
+  const double u1 = kg_u[0];
+  const double m = kg_p[0];
+  const double l = kg_p[1];
+  const double g = kg_p[2];
+  const double z0 = std::sin(q1);
+  const double z1 = z0*l;
+  const double z2 = std::cos(q1);
+  const double z3 = l*z2;
+  kg_M[0] = (z1*z1 + z3*z3)*m;
+  kg_F[0] = z3*z0*u1*u1*l*m - (g*m + u1*u1*l*z2*m)*z1;
+}
+
+// M (nu*nu, row-major)
+void mass_matrix(double t, const double* kg_q, const double* kg_p, double* kg_M) {
+  (void)t; (void)kg_q; (void)kg_p;
+  const double q1 = kg_q[0];
+  const double m = kg_p[0];
+  const double l = kg_p[1];
+  kg_M[0] = (std::sin(q1)*l*std::sin(q1)*l + l*std::cos(q1)*l*std::cos(q1))*m;
+}
+
+// qdot (nq) = G(q, u, t, p)
+void kinematics(double t, const double* kg_q, const double* kg_u, const double* kg_p, double* kg_qdot) {
+  (void)t; (void)kg_q; (void)kg_u; (void)kg_p;
+  const double u1 = kg_u[0];
+  kg_qdot[0] = u1;
+}
+
+// y (ny)
+void outputs(double t, const double* kg_q, const double* kg_u, const double* kg_udot, const double* kg_r,
+             const double* kg_p, double* kg_y) {
+  (void)t; (void)kg_q; (void)kg_u; (void)kg_udot; (void)kg_r; (void)kg_p;
+  const double q1 = kg_q[0];
+  const double u1 = kg_u[0];
+  const double m = kg_p[0];
+  const double l = kg_p[1];
+  const double g = kg_p[2];
+  const double z0 = std::sin(q1);
+  kg_y[0] = z0*l;
+  const double z1 = std::cos(q1);
+  const double z2 = l*z1;
+  kg_y[1] = -z2;
+  const double z3 = (u1*l*z1*u1*l*z1 + z0*u1*l*z0*u1*l)*m;
+  kg_y[2] = 0.5*z3;
+  const double z4 = g*z2*m;
+  kg_y[3] = -z4;
+  kg_y[4] = 0.5*(z3 - 2.0*z4);
+}
+
+const char* const q_names[] = {"q1"};
+const char* const u_names[] = {"u1"};
+const char* const* const input_names = nullptr;
+const char* const parameter_names[] = {"m", "l", "g"};
+const char* const parameter_units[] = {"kg", "m", "m/s^2"};
+const double parameter_defaults[] = {1, 1, 9.8100000000000005};
+const char* const output_names[] = {"bob_x", "bob_y", "kinetic_energy", "gravity_energy", "energy"};
+const double q_initial[] = {0.5};
+const double u_initial[] = {0};
+
+const kanegen_model_abi model_abi = {
+    KANEGEN_MODEL_ABI_VERSION, "pendulum", "models/pendulum/pendulum.toml", "7e05d3c13cf853ba",
+    1, 1, 0, 3, 5,
+    q_names, u_names, input_names, parameter_names, parameter_units, parameter_defaults, output_names,
+    q_initial, u_initial, 0,
+    mass_matrix_forcing, mass_matrix, kinematics, outputs,
+};
+
+}  // namespace
+
+extern "C" const kanegen_model_abi* kanegen_model_pendulum(void) { return &model_abi; }
+#ifdef KANEGEN_MODEL_SHARED
+extern "C" __attribute__((visibility("default"))) const kanegen_model_abi* kanegen_model(void) {
+  return &model_abi;
+}
+#endif

@@ -1,0 +1,183 @@
+// Reuse: include, override, replace and remove; a compliant joint turned into a pin joint.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "kanegen/gen/pipeline.h"
+#include "numeric_eval.h"
+
+namespace kanegen::gen {
+namespace {
+
+namespace fs = std::filesystem;
+
+// two point masses, elbow compliant (planar translation with a linear spring)
+const char* kBase = R"(name = "base"
+gravity = ["0", "-g", "0"]
+[[parameter]]
+name = "m1"
+value = 1.0
+[[parameter]]
+name = "m2"
+value = 0.8
+[[parameter]]
+name = "l1"
+value = 1.0
+[[parameter]]
+name = "l2"
+value = 0.7
+[[parameter]]
+name = "g"
+value = 9.81
+[[parameter]]
+name = "k"
+value = 1e4
+[[coordinate]]
+name = "q1"
+[[coordinate]]
+name = "q2"
+[[coordinate]]
+name = "dx"
+speed = "udx"
+[[coordinate]]
+name = "dy"
+speed = "udy"
+[[body]]
+name = "A"
+mass = "m1"
+mass_centre = ["0", "-l1", "0"]
+[[body]]
+name = "B"
+mass = "m2"
+mass_centre = ["0", "-l2", "0"]
+[[point]]
+name = "P1"
+body = "A"
+position = ["0", "-l1", "0"]
+[[joint]]
+name = "shoulder"
+type = "pin"
+parent = "N"
+child = "A"
+coordinate = "q1"
+[[joint]]
+name = "elbow"
+type = "compliant"
+parent = "A"
+child = "B"
+location = "P1"
+angle = "q2 - q1"
+translation = ["dx", "dy"]
+spring = ["-k*dx", "-k*dy"]
+)";
+
+class Overlay : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / "kanegen_overlay_test";
+    fs::remove_all(dir_);
+    fs::create_directories(dir_ / "variants");
+    std::ofstream(dir_ / "base.toml") << kBase;
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string write(const std::string& name, const std::string& text) {
+    std::ofstream(dir_ / name) << text;
+    return (dir_ / name).string();
+  }
+  fs::path dir_;
+};
+
+TEST_F(Overlay, CompliantJointBecomesPin) {
+  std::string v = write("variants/pin.toml", R"(include = ["../base.toml"]
+name = "pin"
+[[joint]]
+name = "elbow"
+override = true
+type = "pin"
+[remove]
+coordinate = ["dx", "dy"]
+)");
+  GeneratedModel base = generate_model((dir_ / "base.toml").string());
+  GeneratedModel pin = generate_model(v);
+  EXPECT_EQ(base.system.q.size(), 4u);
+  ASSERT_EQ(pin.system.q.size(), 2u);
+  EXPECT_EQ(pin.system.name, "pin");
+  EXPECT_EQ(pin.system.forces.size(), 0u);  // the spring went with the compliant joint
+  // both files are dependencies of the variant
+  ASSERT_EQ(pin.system.files.size(), 2u);
+  EXPECT_EQ(fs::path(pin.system.files[1]).filename(), "base.toml");
+
+  // the pin variant is the textbook double pendulum
+  std::vector<double> q = {0.3, -0.7}, u = {1.1, -0.4}, p = {1.0, 0.8, 1.0, 0.7, 9.81, 1e4};
+  auto n = testing::evaluate(pin.system, pin.equations, 0, q, u, {0, 0}, {}, p);
+  const double m1 = 1, m2 = 0.8, l1 = 1, l2 = 0.7, g = 9.81;
+  EXPECT_NEAR(n.M[0], (m1 + m2) * l1 * l1, 1e-14);
+  EXPECT_NEAR(n.M[1], m2 * l1 * l2 * std::cos(q[0] - q[1]), 1e-14);
+  EXPECT_NEAR(n.M[3], m2 * l2 * l2, 1e-14);
+  EXPECT_NEAR(n.F[0], -m2 * l1 * l2 * std::sin(q[0] - q[1]) * u[1] * u[1] - (m1 + m2) * g * l1 * std::sin(q[0]), 1e-13);
+  EXPECT_NEAR(n.F[1], m2 * l1 * l2 * std::sin(q[0] - q[1]) * u[0] * u[0] - m2 * g * l2 * std::sin(q[1]), 1e-13);
+
+  // and the compliant model at zero stretch has the same M block for (q1, q2)
+  auto c = testing::evaluate(base.system, base.equations, 0, {0.3, -0.7, 0, 0}, {1.1, -0.4, 0, 0}, {0, 0, 0, 0}, {}, p);
+  EXPECT_NEAR(c.M[0 * 4 + 0], n.M[0], 1e-14);
+  EXPECT_NEAR(c.M[0 * 4 + 1], n.M[1], 1e-14);
+  EXPECT_NEAR(c.M[1 * 4 + 1], n.M[3], 1e-14);
+}
+
+TEST_F(Overlay, ParameterOverrideAndReplace) {
+  std::string v = write("variants/heavy.toml", R"(include = "../base.toml"
+[[parameter]]
+name = "m2"
+override = true
+value = 5.0
+[[body]]
+name = "A"
+replace = true
+mass = "2*m1"
+)");
+  GeneratedModel g = generate_model(v);
+  EXPECT_EQ(g.spec.parameters[1].value, 5.0);
+  // replaced body A: mass 2*m1, mass centre at the origin (the replacement gave none)
+  auto n = testing::evaluate(g.system, g.equations, 0, {0.3, -0.7, 0, 0}, {0, 0, 0, 0}, {0, 0, 0, 0}, {},
+                             {1.0, 5.0, 1.0, 0.7, 9.81, 1e4});
+  EXPECT_NEAR(n.M[0], 5.0 * 1.0, 1e-14);  // only m2 (at distance l1) contributes to M11
+}
+
+TEST_F(Overlay, Errors) {
+  std::string dup = write("dup.toml", "include = \"base.toml\"\n[[parameter]]\nname = \"k\"\nvalue = 1.0\n");
+  try {
+    generate_model(dup);
+    FAIL();
+  } catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("dup.toml:3:8: duplicate parameter name 'k' (first defined at"), std::string::npos)
+        << e.what();
+  }
+  std::string rm = write("rm.toml", "include = \"base.toml\"\n[remove]\njoint = [\"knee\"]\n");
+  try {
+    generate_model(rm);
+    FAIL();
+  } catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("rm.toml:3:10: remove: there is no joint named 'knee'"), std::string::npos)
+        << e.what();
+  }
+  // removing a coordinate a joint still uses
+  std::string dangling = write("dangling.toml", "include = \"base.toml\"\n[remove]\ncoordinate = [\"dx\"]\n");
+  try {
+    generate_model(dangling);
+    FAIL();
+  } catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("joint 'elbow': 'dx' is not a coordinate"), std::string::npos) << e.what();
+  }
+  std::string self = write("self.toml", "include = \"self.toml\"\n");
+  try {
+    generate_model(self);
+    FAIL();
+  } catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("includes itself"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace kanegen::gen
