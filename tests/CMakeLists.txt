@@ -4,3 +4,13 @@ set(KANEGEN_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "reference m
 add_subdirectory(generator)
 add_subdirectory(runtime)
 add_subdirectory(models)
+
+# examples against their stored output
+add_test(NAME example.double_pendulum
+  COMMAND ${PROJECT_SOURCE_DIR}/examples/double_pendulum/run $<TARGET_FILE:kanegen> ${CMAKE_BINARY_DIR}/examples-out)
+set_tests_properties(example.double_pendulum PROPERTIES ENVIRONMENT "KANEGEN_CACHE_DIR=${CMAKE_BINARY_DIR}/model-cache")
+
+# the command line: a bad model gives one file:line:col message, exit 1, and no output files
+add_test(NAME cli.bad_model_reports_location
+  COMMAND ${CMAKE_COMMAND} -DKANEGEN=$<TARGET_FILE:kanegen> -DWORK=${CMAKE_BINARY_DIR}/cli-test
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_model.cmake)

@@ -1,0 +1,155 @@
+// kanegen benchmark: derive+emit time and right-hand-side time (M, F and the linear solve) for
+// planar n-link chains and the 27-DOF floating compliant chain. Not a test: numbers only.
+//   kanegen_bench [--json FILE] [--chains 3,5,10,...] [--no-floating]
+// The SymPy baseline is added by bench/run, which runs bench/sympy_kane.py on the same chains.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "jit.h"
+#include "kanegen/dynamics.h"
+#include "kanegen/gen/pipeline.h"
+#include "reference/chain_models.h"
+#include "reference/planar_chain.h"
+
+namespace {
+
+using clock_type = std::chrono::steady_clock;
+
+struct Case {
+  std::string name;
+  int dof = 0;
+  double derive_emit_s = 0, derive_s = 0, emit_s = 0, compile_s = 0;
+  double rhs_ns = 0, mf_ns = 0;
+  size_t operations = 0, intermediates = 0;
+};
+
+// best of `repeats` generations (the first one also warms GiNaC's caches)
+Case measure(const std::string& name, const std::string& toml, int repeats) {
+  using namespace kanegen;
+  Case c;
+  c.name = name;
+  gen::ModelSpec spec = gen::load_model_spec_from_string(toml, name + ".toml");
+  gen::GeneratedModel g;
+  double best = 1e300;
+  for (int i = 0; i < repeats; ++i) {
+    auto t0 = clock_type::now();
+    g = gen::generate_model_from_spec(spec, name + ".toml");
+    double s = std::chrono::duration<double>(clock_type::now() - t0).count();
+    if (s < best) {
+      best = s;
+      c.derive_s = g.derive_seconds;
+      c.emit_s = g.emit_seconds;
+    }
+  }
+  c.derive_emit_s = best;
+  c.operations = g.code.operations;
+  c.intermediates = g.equations.intermediates.size();
+  auto t0 = clock_type::now();
+  auto lib = cli::compile_and_load(g.code, g.system.name);
+  c.compile_s = std::chrono::duration<double>(clock_type::now() - t0).count();
+  Model m(lib->abi());
+  Data d(m);
+  c.dof = m.nu();
+
+  // 64 random states, cycled, so that one state's branch history does not flatter the timing
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> U(-1, 1);
+  const int ns = 64;
+  std::vector<std::vector<double>> qs(ns, std::vector<double>(m.nq())), us(ns, std::vector<double>(m.nu()));
+  for (int s = 0; s < ns; ++s) {
+    for (auto& x : qs[s]) x = 0.5 * U(rng);
+    for (auto& x : us[s]) x = U(rng);
+  }
+  std::vector<double> p = m.default_parameters(), r(m.nr(), 0.0);
+  auto time_ns = [&](auto&& f) {
+    std::vector<double> batches;
+    long n = 1000;
+    // calibrate to ~50 ms per batch
+    for (;;) {
+      auto a = clock_type::now();
+      for (long i = 0; i < n; ++i) f(i % ns);
+      double s = std::chrono::duration<double>(clock_type::now() - a).count();
+      if (s > 0.05) break;
+      n *= 2;
+    }
+    for (int b = 0; b < 7; ++b) {
+      auto a = clock_type::now();
+      for (long i = 0; i < n; ++i) f(i % ns);
+      batches.push_back(std::chrono::duration<double, std::nano>(clock_type::now() - a).count() / n);
+    }
+    std::sort(batches.begin(), batches.end());
+    return batches[batches.size() / 2];
+  };
+  volatile double sink = 0;
+  c.rhs_ns = time_ns([&](int s) {
+    forward_dynamics(m, d, 0, qs[s].data(), us[s].data(), r.data(), p.data());
+    sink = sink + d.udot[0];
+  });
+  c.mf_ns = time_ns([&](int s) {
+    m.abi().mass_matrix_forcing(0, qs[s].data(), us[s].data(), r.data(), p.data(), d.M.data(), d.F.data());
+    sink = sink + d.F[0];
+  });
+  return c;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string json;
+  std::vector<int> chains = {3, 5, 10, 15, 20, 25, 30};
+  bool floating = true;
+  for (int i = 1; i < argc; ++i) {
+    std::string a = argv[i];
+    if (a == "--json" && i + 1 < argc) {
+      json = argv[++i];
+    } else if (a == "--chains" && i + 1 < argc) {
+      chains.clear();
+      std::stringstream ss(argv[++i]);
+      for (std::string t; std::getline(ss, t, ',');) chains.push_back(std::stoi(t));
+    } else if (a == "--no-floating") {
+      floating = false;
+    } else {
+      std::fprintf(stderr, "usage: kanegen_bench [--json FILE] [--chains 3,5,...] [--no-floating]\n");
+      return 2;
+    }
+  }
+  std::vector<Case> cases;
+  for (int n : chains) {
+    auto chain = kanegen::reference::default_planar_chain(n);
+    cases.push_back(measure(fmt::format("chain_{}", n), kanegen::reference::planar_chain_toml(chain, fmt::format("chain_{}", n)), 3));
+    std::fprintf(stderr, "  measured %s\n", cases.back().name.c_str());
+  }
+  if (floating) {
+    cases.push_back(measure("floating_compliant_27", kanegen::reference::floating_compliant_chain_toml(13, 2, "floating_compliant_27"), 3));
+  }
+  fmt::print("{:<24} {:>4} {:>14} {:>10} {:>10} {:>10} {:>9} {:>9} {:>10}\n", "case", "dof", "derive+emit s",
+             "derive s", "emit s", "compile s", "ops", "M,F ns", "rhs ns");
+  for (const auto& c : cases)
+    fmt::print("{:<24} {:>4} {:>14.4f} {:>10.4f} {:>10.4f} {:>10.2f} {:>9} {:>9.0f} {:>10.0f}\n", c.name, c.dof,
+               c.derive_emit_s, c.derive_s, c.emit_s, c.compile_s, c.operations, c.mf_ns, c.rhs_ns);
+  if (!json.empty()) {
+    std::string s = "{\"cases\": [";
+    for (size_t i = 0; i < cases.size(); ++i) {
+      const auto& c = cases[i];
+      s += fmt::format("{}\n  {{\"name\": \"{}\", \"dof\": {}, \"derive_emit_s\": {:.6g}, \"rhs_ns\": {:.6g}, "
+                       "\"mass_forcing_ns\": {:.6g}, \"compile_s\": {:.4g}, \"operations\": {}}}",
+                       i ? "," : "", c.name, c.dof, c.derive_emit_s, c.rhs_ns, c.mf_ns, c.compile_s, c.operations);
+    }
+    s += "\n]}\n";
+    FILE* f = std::fopen(json.c_str(), "w");
+    if (!f) {
+      std::fprintf(stderr, "%s: cannot write\n", json.c_str());
+      return 1;
+    }
+    std::fputs(s.c_str(), f);
+    std::fclose(f);
+  }
+  return 0;
+}
