@@ -39,7 +39,10 @@ class Builder {
     sys_.description = spec_.description;
     sys_.source = spec_.file;
     sys_.files = spec_.files;
-    check_identifier(spec_.name, SourceLoc{spec_.file, 1, 1}, "model name");
+    static const std::regex id("[A-Za-z_][A-Za-z0-9_]*");
+    if (!std::regex_match(spec_.name, id))
+      throw ModelError(SourceLoc{spec_.file, 1, 1},
+                       fmt::format("model name '{}' is not a C identifier (set name = \"...\")", spec_.name));
     declare_scalars();
     declare_places();
     build_tree();
@@ -381,9 +384,9 @@ class Builder {
   void build_loads() {
     for (const auto& f : spec_.forces) {
       std::string what = fmt::format("force '{}'", f.name);
-      Force F{f.name, resolve_point(f.point, f.loc), frame_ref(f.frame, f.loc, what), -1,
+      Force F{f.name, resolve_point_or_origin(f.point, f.loc), frame_ref(f.frame, f.loc, what), -1,
               parse3(f.vector, kLoad, what)};
-      if (!f.reaction.empty()) F.reaction = resolve_point(f.reaction, f.loc);
+      if (!f.reaction.empty()) F.reaction = resolve_point_or_origin(f.reaction, f.loc);
       sys_.forces.push_back(F);
     }
     for (const auto& t : spec_.torques) {
@@ -395,7 +398,8 @@ class Builder {
     }
     for (const auto& s : spec_.springs) {
       std::string what = fmt::format("spring '{}'", s.name);
-      sys_.springs.push_back(Spring{s.name, resolve_point(s.points[0], s.loc), resolve_point(s.points[1], s.loc),
+      sys_.springs.push_back(Spring{s.name, resolve_point_or_origin(s.points[0], s.loc),
+                                    resolve_point_or_origin(s.points[1], s.loc),
                                     parse(s.stiffness, kLoad, what + " stiffness"),
                                     parse(s.damping, kLoad, what + " damping"),
                                     s.rest_length.empty() ? ex(0) : parse(s.rest_length, kLoad, what + " rest length"),
@@ -473,7 +477,7 @@ class Builder {
   int resolve_point_or_origin(const std::string& name, const SourceLoc& loc) {
     if (point_spec_.count(name)) return resolve_point(name, loc);
     if (body_index_.count(name)) return sys_.bodies[body_index_[name]].mass_centre;  // a body: its mass centre
-    throw ModelError(loc, fmt::format("unknown point '{}'", name));
+    throw ModelError(loc, fmt::format("unknown point or body '{}'", name));
   }
 
   void check_coordinates_used() {
