@@ -8,7 +8,7 @@
 //   r (0):
 //   p (4): m I1 I2 I3
 //   y (8): omega_x omega_y omega_z kinetic_energy energy H_x H_y H_z
-// source hash: 94a1065e7d881050
+// source hash: f3f5bae14e5cdc4e
 
 #include <cmath>
 
@@ -20,6 +20,7 @@ namespace {
 void mass_matrix_forcing(double t, const double* kg_q, const double* kg_u, const double* kg_r,
                          const double* kg_p, double* kg_M, double* kg_F) {
   (void)t; (void)kg_q; (void)kg_u; (void)kg_r; (void)kg_p;
+  const double q1 = kg_q[0];
   const double q2 = kg_q[1];
   const double q3 = kg_q[2];
   const double u1 = kg_u[0];
@@ -29,48 +30,81 @@ void mass_matrix_forcing(double t, const double* kg_q, const double* kg_u, const
   const double I2 = kg_p[2];
   const double I3 = kg_p[3];
   const double z0 = std::sin(q3);
-  const double z1 = std::cos(q3);
-  const double z2 = std::cos(q2);
-  const double z3 = z1/z2;
-  const double z4 = z3*z2;
-  const double z5 = z0*z0 + z4*z1;
-  const double z6 = std::sin(q2);
-  const double z7 = z6*z3 - z6*z1/z2;
-  const double z8 = z0*z1;
-  const double z9 = z8 - z0*z4;
-  kg_M[0] = I1*z5*z5 + z7*z7*I3 + I2*z9*z9;
-  const double z10 = z0/z2;
-  const double z11 = z10*z2;
-  const double z12 = z8 - z1*z11;
-  const double z13 = z1*z1 + z0*z11;
-  const double z14 = z10*z6 - z0*z6/z2;
-  kg_M[3] = z12*I1*z5 + I2*z13*z9 - z7*I3*z14;
-  kg_M[4] = z12*z12*I1 + I3*z14*z14 + I2*z13*z13;
-  kg_M[6] = z7*I3;
-  kg_M[7] = -I3*z14;
-  kg_M[8] = I3;
-  const double z15 = u1*z0 + z1*u2;
-  const double z16 = u1*z1/z2 - z0*u2/z2;
-  const double z17 = z2*z16;
-  const double z18 = z1*z15 - z0*z17;
-  const double z19 = z0*z6*u2/z2;
-  const double z20 = u1*z6*z1/z2;
-  const double z21 = u3 + z19 - z20 + z6*z16;
-  const double z22 = u1*(u1*z6*z1*z1/z2 - z0*z6*z1*u2/z2 - u3*z1) + u2*(z0*z0*z6*u2/z2 + u3*z0 - u1*z0*z6*z1/z2);
-  const double z23 = z0*z0*z6/(z2*z2) - z6*z1*z1/(z2*z2);
-  const double z24 = u1*(u3*z0/z2 + z23*u2 - 2.0*u1*z0*z6*z1/(z2*z2)) + u2*(u3*z1/z2 + 2.0*z0*z6*z1*u2/(z2*z2) + u1*z23);
-  const double z25 = z6*z15*z16 + z2*z24;
-  const double z26 = u3 + z19 - z20;
-  const double z27 = I2*z18*z21 + (z22*z0 + z25*z1 - z26*z18)*I1 - z18*I3*z21;
-  const double z28 = z0*z15 + z1*z17;
-  const double z29 = z0*z6*z6*z1/(z2*z2);
-  const double z30 = z1 + z6*z6*z1/(z2*z2);
-  const double z31 = z0 + z0*z6*z6/(z2*z2);
-  const double z32 = I1*z18*z28 - I2*z18*z28 + (u1*(u1*(z29 + z0*z30) - u3*z0*z6/z2 - (z0*z0*z6*z6/(z2*z2) - z1*z30)*u2) - (z15*z2*z16 - z6*z24) - (u3*z6*z1/z2 + u2*(z29 + z1*z31) + u1*(z0*z31 - z6*z6*z1*z1/(z2*z2)))*u2)*I3;
-  const double z33 = I3*z28*z21 - I1*z28*z21 - (z25*z0 - z22*z1 - z26*z28)*I2;
-  kg_F[0] = z27*z5 + z7*z32 + z33*z9;
-  kg_F[1] = -(z32*z14 - z12*z27 - z33*z13);
-  kg_F[2] = z32;
+  const double z1 = std::cos(q1);
+  const double z2 = std::cos(q3);
+  const double z3 = std::sin(q1);
+  const double z4 = std::sin(q2);
+  const double z5 = z3*z4;
+  const double z6 = z0*z1 + z2*z5;
+  const double z7 = std::cos(q2);
+  const double z8 = z2*z7;
+  const double z9 = z3*z7;
+  const double z10 = z0*z5 - z2*z1;
+  const double z11 = z0*z7;
+  const double z12 = z6*z8*I1 - z4*I3*z9 + z10*z11*I2;
+  const double z13 = z2/z7;
+  const double z14 = z13*z7;
+  const double z15 = z0*z0 + z14*z2;
+  const double z16 = z4*z13 - z4*z2/z7;
+  const double z17 = z0*z2;
+  const double z18 = z17 - z0*z14;
+  const double z19 = z8*z15 + z16*z4 - z11*z18;
+  const double z20 = z10*z10*I2 + I3*z9*z9 + z6*z6*I1;
+  const double z21 = z6*z15 - z16*z9 - z10*z18;
+  const double z22 = z4*z1;
+  const double z23 = z3*z0 - z2*z22;
+  const double z24 = z0*z22 + z3*z2;
+  const double z25 = z7*z1;
+  const double z26 = z23*z15 + z24*z18 + z16*z25;
+  const double z27 = z6*z23*I1 - z10*z24*I2 - I3*z25*z9;
+  const double z28 = z12*z19 + z20*z21 + z26*z27;
+  const double z29 = z23*z23*I1 + z24*z24*I2 + I3*z25*z25;
+  const double z30 = z4*I3*z25 - z11*z24*I2 + z23*z8*I1;
+  const double z31 = z29*z26 + z30*z19 + z27*z21;
+  const double z32 = z11*z11*I2 + z4*z4*I3 + z8*z8*I1;
+  const double z33 = z19*z32 + z12*z21 + z30*z26;
+  kg_M[0] = z28*z21 + z26*z31 + z33*z19;
+  const double z34 = z0/z7;
+  const double z35 = z34*z4 - z0*z4/z7;
+  const double z36 = z34*z7;
+  const double z37 = z17 - z2*z36;
+  const double z38 = z2*z2 + z0*z36;
+  const double z39 = z35*z9 + z37*z6 - z10*z38;
+  const double z40 = z37*z8 - z11*z38 - z4*z35;
+  const double z41 = z25*z35 - z24*z38 - z37*z23;
+  kg_M[3] = z28*z39 + z33*z40 - z41*z31;
+  const double z42 = z30*z41 - z40*z32 - z12*z39;
+  const double z43 = z12*z40 + z20*z39 - z41*z27;
+  const double z44 = z27*z39 - z41*z29 + z30*z40;
+  kg_M[4] = -(z42*z40 - z43*z39 + z44*z41);
+  kg_M[6] = -(z28*z9 - z33*z4 - z31*z25);
+  kg_M[7] = -(z4*z42 - z44*z25 + z43*z9);
+  kg_M[8] = (z20*z9 - z27*z25 - z12*z4)*z9 + (z29*z25 + z30*z4 - z27*z9)*z25 + z4*(z4*z32 - z12*z9 + z30*z25);
+  const double z45 = u1*z0 + z2*u2;
+  const double z46 = u1*z2/z7 - z0*u2/z7;
+  const double z47 = z7*z46;
+  const double z48 = z0*z45 + z2*z47;
+  const double z49 = z0*z4*u2/z7;
+  const double z50 = u1*z4*z2/z7;
+  const double z51 = u3 + z49 - z50 + z4*z46;
+  const double z52 = z0*z0*z4/(z7*z7) - z4*z2*z2/(z7*z7);
+  const double z53 = u1*(u3*z0/z7 + z52*u2 - 2.0*u1*z0*z4*z2/(z7*z7)) + u2*(u3*z2/z7 + 2.0*z0*z4*z2*u2/(z7*z7) + u1*z52);
+  const double z54 = z4*z45*z46 + z7*z53;
+  const double z55 = u1*(u1*z4*z2*z2/z7 - z0*z4*z2*u2/z7 - u3*z2) + u2*(z0*z0*z4*u2/z7 + u3*z0 - u1*z0*z4*z2/z7);
+  const double z56 = u3 + z49 - z50;
+  const double z57 = I3*z48*z51 - I1*z48*z51 - (z54*z0 - z55*z2 - z56*z48)*I2;
+  const double z58 = z2*z45 - z0*z47;
+  const double z59 = z0*z4*z4*z2/(z7*z7);
+  const double z60 = z2 + z4*z4*z2/(z7*z7);
+  const double z61 = z0 + z0*z4*z4/(z7*z7);
+  const double z62 = I1*z58*z48 - I2*z58*z48 + (u1*(u1*(z59 + z0*z60) - u3*z0*z4/z7 - (z0*z0*z4*z4/(z7*z7) - z2*z60)*u2) - (z45*z7*z46 - z4*z53) - (u3*z4*z2/z7 + u2*(z59 + z2*z61) + u1*(z0*z61 - z4*z4*z2*z2/(z7*z7)))*u2)*I3;
+  const double z63 = I2*z58*z51 + (z55*z0 + z54*z2 - z56*z58)*I1 - z58*I3*z51;
+  const double z64 = z57*z10 + z62*z9 - z6*z63;
+  const double z65 = z4*z62 + z8*z63 - z57*z11;
+  const double z66 = z62*z25 + z57*z24 + z23*z63;
+  kg_F[0] = -(z64*z21 - z19*z65 - z66*z26);
+  kg_F[1] = z65*z40 - z64*z39 - z66*z41;
+  kg_F[2] = z66*z25 + z4*z65 + z64*z9;
   kg_M[1] = kg_M[3];
   kg_M[2] = kg_M[6];
   kg_M[5] = kg_M[7];
@@ -79,32 +113,63 @@ void mass_matrix_forcing(double t, const double* kg_q, const double* kg_u, const
 // M (nu*nu, row-major)
 void mass_matrix(double t, const double* kg_q, const double* kg_p, double* kg_M) {
   (void)t; (void)kg_q; (void)kg_p;
+  const double q1 = kg_q[0];
   const double q2 = kg_q[1];
   const double q3 = kg_q[2];
   const double I1 = kg_p[1];
   const double I2 = kg_p[2];
   const double I3 = kg_p[3];
   const double z0 = std::sin(q3);
-  const double z1 = std::cos(q3);
-  const double z2 = std::cos(q2);
-  const double z3 = z1/z2;
-  const double z4 = z3*z2;
-  const double z5 = z0*z0 + z4*z1;
-  const double z6 = std::sin(q2);
-  const double z7 = z6*z3 - z6*z1/z2;
-  const double z8 = z0*z1;
-  const double z9 = z8 - z0*z4;
-  kg_M[0] = I1*z5*z5 + z7*z7*I3 + I2*z9*z9;
-  const double z10 = z0/z2;
-  const double z11 = z10*z2;
-  const double z12 = z8 - z1*z11;
-  const double z13 = z1*z1 + z0*z11;
-  const double z14 = z10*z6 - z0*z6/z2;
-  kg_M[3] = z12*I1*z5 + I2*z13*z9 - z7*I3*z14;
-  kg_M[4] = z12*z12*I1 + I3*z14*z14 + I2*z13*z13;
-  kg_M[6] = z7*I3;
-  kg_M[7] = -I3*z14;
-  kg_M[8] = I3;
+  const double z1 = std::cos(q1);
+  const double z2 = std::cos(q3);
+  const double z3 = std::sin(q1);
+  const double z4 = std::sin(q2);
+  const double z5 = z3*z4;
+  const double z6 = z0*z1 + z2*z5;
+  const double z7 = std::cos(q2);
+  const double z8 = z2*z7;
+  const double z9 = z3*z7;
+  const double z10 = z0*z5 - z2*z1;
+  const double z11 = z0*z7;
+  const double z12 = z6*z8*I1 - z4*I3*z9 + z10*z11*I2;
+  const double z13 = z2/z7;
+  const double z14 = z13*z7;
+  const double z15 = z0*z0 + z14*z2;
+  const double z16 = z4*z13 - z4*z2/z7;
+  const double z17 = z0*z2;
+  const double z18 = z17 - z0*z14;
+  const double z19 = z8*z15 + z16*z4 - z11*z18;
+  const double z20 = z10*z10*I2 + I3*z9*z9 + z6*z6*I1;
+  const double z21 = z6*z15 - z16*z9 - z10*z18;
+  const double z22 = z4*z1;
+  const double z23 = z3*z0 - z2*z22;
+  const double z24 = z0*z22 + z3*z2;
+  const double z25 = z7*z1;
+  const double z26 = z23*z15 + z24*z18 + z16*z25;
+  const double z27 = z6*z23*I1 - z10*z24*I2 - I3*z25*z9;
+  const double z28 = z12*z19 + z20*z21 + z26*z27;
+  const double z29 = z23*z23*I1 + z24*z24*I2 + I3*z25*z25;
+  const double z30 = z4*I3*z25 - z11*z24*I2 + z23*z8*I1;
+  const double z31 = z29*z26 + z30*z19 + z27*z21;
+  const double z32 = z11*z11*I2 + z4*z4*I3 + z8*z8*I1;
+  const double z33 = z19*z32 + z12*z21 + z30*z26;
+  kg_M[0] = z28*z21 + z26*z31 + z33*z19;
+  const double z34 = z0/z7;
+  const double z35 = z34*z4 - z0*z4/z7;
+  const double z36 = z34*z7;
+  const double z37 = z17 - z2*z36;
+  const double z38 = z2*z2 + z0*z36;
+  const double z39 = z35*z9 + z37*z6 - z10*z38;
+  const double z40 = z37*z8 - z11*z38 - z4*z35;
+  const double z41 = z25*z35 - z24*z38 - z37*z23;
+  kg_M[3] = z28*z39 + z33*z40 - z41*z31;
+  const double z42 = z30*z41 - z40*z32 - z12*z39;
+  const double z43 = z12*z40 + z20*z39 - z41*z27;
+  const double z44 = z27*z39 - z41*z29 + z30*z40;
+  kg_M[4] = -(z42*z40 - z43*z39 + z44*z41);
+  kg_M[6] = -(z28*z9 - z33*z4 - z31*z25);
+  kg_M[7] = -(z4*z42 - z44*z25 + z43*z9);
+  kg_M[8] = (z20*z9 - z27*z25 - z12*z4)*z9 + (z29*z25 + z30*z4 - z27*z9)*z25 + z4*(z4*z32 - z12*z9 + z30*z25);
   kg_M[1] = kg_M[3];
   kg_M[2] = kg_M[6];
   kg_M[5] = kg_M[7];
@@ -187,7 +252,7 @@ const double q_initial[] = {0.10000000000000001, 0.20000000000000001, 0.29999999
 const double u_initial[] = {0.10000000000000001, 0.20000000000000001, 2};
 
 const kanegen_model_abi model_abi = {
-    KANEGEN_MODEL_ABI_VERSION, "rigid_body_3d", "models/rigid_body_3d/rigid_body_3d.toml", "94a1065e7d881050",
+    KANEGEN_MODEL_ABI_VERSION, "rigid_body_3d", "models/rigid_body_3d/rigid_body_3d.toml", "f3f5bae14e5cdc4e",
     3, 3, 0, 4, 8,
     q_names, u_names, input_names, parameter_names, parameter_units, parameter_defaults, output_names,
     q_initial, u_initial, 0,

@@ -1,6 +1,8 @@
 // Kane's method over recursive kinematics with intermediate symbols.
 #include "kanegen/gen/kane.h"
 
+#include <map>
+
 #include <fmt/format.h>
 
 namespace kanegen::gen {
@@ -221,43 +223,268 @@ class KanesMethod {
     }
   }
 
-  // force f (newtonian components) at point p: F_r += f.v_r
-  void apply_force(int p, const Vec3& f) {
-    for (size_t r = 0; r < nu_; ++r) F_[r] += dot(f, pk_[p].v_r[r]);
-  }
-  void apply_torque(int frame, const Vec3& T_in_frame) {
-    for (size_t r = 0; r < nu_; ++r) F_[r] += dot(T_in_frame, fk_[frame].w_r[r]);
-  }
   Vec3 to_newtonian(int frame, const Vec3& v) { return frame == 0 ? v : mul(fk_[frame].R, v); }
   Vec3 to_frame(int frame, const Vec3& vN) { return frame == 0 ? vN : mul_t(fk_[frame].R, vN); }
+
+  // ---- mass matrix --------------------------------------------------------------------------
+  // M_rs = sum_B m v_r.v_s + w_r.I.w_s. Where u_r and u_s do not enter the kinematics anywhere
+  // in the subtree below a body frame F (the usual case for joint coordinates), every body in it
+  // moves with F's partial twists, so its share is one product with F's composite inertia
+  // (m, first moment h and inertia J about F's origin, newtonian components) -- the composite
+  // rigid body idea, found from the kinematics rather than assumed, and exact in all cases:
+  // elsewhere the bodies are summed one by one.
+  struct Composite {
+    bool done = false;
+    ex m;
+    Vec3 h;
+    Mat3 J;
+  };
+
+  void classify_tree() {
+    const size_t nf = s_.frames.size();
+    body_of_frame_.assign(nf, -1);
+    for (size_t b = 0; b < s_.bodies.size(); ++b) body_of_frame_[s_.bodies[b].frame] = static_cast<int>(b);
+    children_.assign(nf, {});
+    for (size_t f = 1; f < nf; ++f)
+      if (body_of_frame_[f] >= 0) children_[s_.frames[f].parent].push_back(static_cast<int>(f));
+    entry_.assign(nf, std::vector<bool>(nu_, false));
+    regular_.assign(nf, true);
+    auto enters = [&](const ex& e, std::vector<bool>& out) {
+      if (is_static(e)) return;
+      Rate x = rate(e);
+      for (size_t r = 0; r < nu_; ++r)
+        if (!x.r[r].is_zero()) out[r] = true;
+    };
+    for (size_t f = 1; f < nf; ++f) {
+      if (body_of_frame_[f] < 0) continue;
+      const Frame& fr = s_.frames[f];
+      for (const auto& rot : fr.rotations) enters(rot.angle, entry_[f]);
+      const Point& o = s_.points[fr.origin];
+      for (const auto& c : o.s) enters(c, entry_[f]);
+      // the joint point must be fixed in the parent frame
+      const int parent_origin = s_.frames[fr.parent].origin;
+      bool fixed_base = o.base == parent_origin || (o.base < 0 && fr.parent == 0);
+      if (!fixed_base && o.base >= 0) {
+        const Point& b = s_.points[o.base];
+        fixed_base = b.frame == fr.parent && b.base == parent_origin && is_static(b.s[0]) && is_static(b.s[1]) &&
+                     is_static(b.s[2]);
+      }
+      const Point& cm = s_.points[s_.bodies[body_of_frame_[f]].mass_centre];
+      bool fixed_cm = cm.frame == static_cast<int>(f) && (cm.base == fr.origin || is_zero(cm.s)) &&
+                      is_static(cm.s[0]) && is_static(cm.s[1]) && is_static(cm.s[2]);
+      regular_[f] = o.frame == fr.parent && fixed_base && fixed_cm;
+    }
+    // below_[f][r]: u_r enters somewhere strictly below f; rigid_[f]: the whole subtree is regular
+    below_.assign(nf, std::vector<bool>(nu_, false));
+    rigid_.assign(nf, true);
+    for (size_t f = nf; f-- > 1;) {
+      if (body_of_frame_[f] < 0) continue;
+      rigid_[f] = rigid_[f] && regular_[f];
+      for (int c : children_[f]) {
+        for (size_t r = 0; r < nu_; ++r) below_[f][r] = below_[f][r] || below_[c][r] || entry_[c][r];
+        rigid_[f] = rigid_[f] && rigid_[c];
+      }
+    }
+    composites_.assign(nf, Composite{});
+    point_loads_.assign(nf, {});
+    frame_loads_.assign(nf, {});
+  }
+
+  // composite inertia of the subtree of body frame f about its origin, newtonian components
+  const Composite& composite(int f) {
+    Composite& c = composites_[f];
+    if (c.done) return c;
+    const Body& b = s_.bodies[body_of_frame_[f]];
+    const FrameKin& k = fk_[f];
+    Vec3 d = define(mul(k.R, s_.points[b.mass_centre].s));  // mass centre from the origin
+    ex m = b.mass;
+    Vec3 h = scale(m, d);
+    // own inertia: R I R^T + m (|d|^2 E - d d^T)
+    Mat3 RI;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) RI[i][j] = k.R[i][0] * b.inertia[0][j] + k.R[i][1] * b.inertia[1][j] + k.R[i][2] * b.inertia[2][j];
+    Mat3 J;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        J[i][j] = RI[i][0] * k.R[j][0] + RI[i][1] * k.R[j][1] + RI[i][2] * k.R[j][2] - m * d[i] * d[j];
+        if (i == j) J[i][j] += m * dot(d, d);
+      }
+    // children, shifted from their origins to this one
+    for (int ch : children_[f]) {
+      const Composite& cc = composite(ch);
+      Vec3 e = define(sub(pk_[s_.frames[ch].origin].r, pk_[s_.frames[f].origin].r));
+      ex eh = dot(e, cc.h), ee = dot(e, e);
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) {
+          J[i][j] += cc.J[i][j] - cc.m * e[i] * e[j] - e[i] * cc.h[j] - cc.h[i] * e[j];
+          if (i == j) J[i][j] += cc.m * ee + 2 * eh;
+        }
+      h = add(h, add(cc.h, scale(cc.m, e)));
+      m += cc.m;
+    }
+    c.m = define(m);
+    c.h = define(h);
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j <= i; ++j) c.J[i][j] = c.J[j][i] = define(J[i][j]);
+    c.done = true;
+    return c;
+  }
+
+  // partial angular velocity of frame f, newtonian components (memoised)
+  const Vec3& w_newtonian(int f, size_t r) {
+    auto key = std::make_pair(f, r);
+    auto it = w_n_.find(key);
+    if (it != w_n_.end()) return it->second;
+    return w_n_.emplace(key, define(to_newtonian(f, fk_[f].w_r[r]))).first->second;
+  }
+
+  // the composite inertia of f applied to its partial twist along u_q (memoised)
+  const std::pair<Vec3, Vec3>& composite_times_twist(int f, size_t q) {
+    auto key = std::make_pair(f, q);
+    auto it = inertia_twist_.find(key);
+    if (it != inertia_twist_.end()) return it->second;
+    const Composite& c = composite(f);
+    const Vec3& v = pk_[s_.frames[f].origin].v_r[q];
+    const Vec3& w = w_newtonian(f, q);
+    Vec3 kf = add(scale(c.m, v), cross(w, c.h));
+    Vec3 kn = add(cross(c.h, v), mul(c.J, w));
+    return inertia_twist_.emplace(key, std::make_pair(define(kf), define(kn))).first->second;
+  }
+
+  // sum over the bodies in the subtree of f of m v_r.v_s + w_r.I.w_s
+  ex subtree_mass_product(int f, size_t r, size_t q) {
+    const PointKin& o = pk_[s_.frames[f].origin];
+    if (rigid_[f] && !below_[f][r] && !below_[f][q]) {
+      const Vec3& vr = o.v_r[r];
+      const Vec3& vq = o.v_r[q];
+      const Vec3& wr0 = fk_[f].w_r[r];
+      const Vec3& wq0 = fk_[f].w_r[q];
+      if ((is_zero(vr) && is_zero(wr0)) || (is_zero(vq) && is_zero(wq0))) return 0;
+      // t_r . I t_q, with I t_q = (m v_q + w_q x h, h x v_q + J w_q) formed once per (f, q)
+      const auto& [kf, kn] = composite_times_twist(f, q);
+      return dot(vr, kf) + dot(w_newtonian(f, r), kn);
+    }
+    const Body& b = s_.bodies[body_of_frame_[f]];
+    const PointKin& cm = pk_[b.mass_centre];
+    const FrameKin& k = fk_[f];
+    ex sum = b.mass * dot(cm.v_r[r], cm.v_r[q]) + dot(mul(b.inertia, k.w_r[r]), k.w_r[q]);
+    for (int ch : children_[f]) sum += subtree_mass_product(ch, r, q);
+    return sum;
+  }
+
+  void mass_matrix_by_composites() {
+    for (size_t r = 0; r < nu_; ++r)
+      for (size_t q = 0; q <= r; ++q) {
+        ex m = 0;
+        for (int f : children_[0]) m += subtree_mass_product(f, r, q);
+        M_[r * nu_ + q] = m;
+      }
+  }
+
+  // ---- forcing ------------------------------------------------------------------------------
+  // F_r = sum over loads of f.v_r (forces) and T.w_r (torques). Loads at points fixed in a body
+  // frame belong to that body; where u_r does not enter below a body frame F, the loads of its
+  // whole subtree act through F's partial twist, as one wrench about F's origin (the backward pass
+  // of recursive Newton-Euler). Other loads are applied one by one.
+  struct PointLoad {
+    int point;
+    Vec3 f;  // newtonian components
+  };
+  struct FrameLoad {
+    int frame;
+    Vec3 t;  // frame components
+  };
+
+  // the body frame a point is fixed in, or -1
+  int owner_frame(int p) const {
+    for (size_t f = 1; f < s_.frames.size(); ++f)
+      if (body_of_frame_[f] >= 0 && s_.frames[f].origin == p) return static_cast<int>(f);
+    const Point& P = s_.points[p];
+    if (p == 0) return -1;
+    if (is_zero(P.s)) return P.base >= 0 ? owner_frame(P.base) : -1;
+    bool fixed = is_static(P.s[0]) && is_static(P.s[1]) && is_static(P.s[2]);
+    if (fixed && body_of_frame_[P.frame] >= 0 && P.base == s_.frames[P.frame].origin) return P.frame;
+    return -1;
+  }
+  void add_force(int p, const Vec3& f) {
+    int owner = owner_frame(p);
+    if (owner < 0) {
+      for (size_t r = 0; r < nu_; ++r) F_[r] += dot(f, pk_[p].v_r[r]);  // not fixed in a body
+    } else {
+      point_loads_[owner].push_back({p, f});
+    }
+  }
+  void add_torque(int frame, const Vec3& t) {
+    if (frame > 0 && body_of_frame_[frame] >= 0) {
+      frame_loads_[frame].push_back({frame, t});
+    } else {
+      for (size_t r = 0; r < nu_; ++r) F_[r] += dot(t, fk_[frame].w_r[r]);
+    }
+  }
+
+  // the loads of the subtree of body frame f as a wrench about its origin (newtonian components)
+  const std::pair<Vec3, Vec3>& subtree_wrench(int f) {
+    auto it = wrenches_.find(f);
+    if (it != wrenches_.end()) return it->second;
+    const Vec3& o = pk_[s_.frames[f].origin].r;
+    Vec3 force = zero3(), moment = zero3();
+    for (const PointLoad& l : point_loads_[f]) {
+      force = add(force, l.f);
+      moment = add(moment, cross(sub(pk_[l.point].r, o), l.f));
+    }
+    for (const FrameLoad& l : frame_loads_[f]) moment = add(moment, to_newtonian(l.frame, l.t));
+    for (int ch : children_[f]) {
+      const auto& [cf, cn] = subtree_wrench(ch);
+      force = add(force, cf);
+      moment = add(moment, add(cn, cross(sub(pk_[s_.frames[ch].origin].r, o), cf)));
+    }
+    return wrenches_.emplace(f, std::make_pair(define(force), define(moment))).first->second;
+  }
+
+  // generalised force of the loads in the subtree of f along u_r
+  ex subtree_generalised_force(int f, size_t r) {
+    const PointKin& o = pk_[s_.frames[f].origin];
+    if (rigid_[f] && !below_[f][r]) {
+      if (is_zero(o.v_r[r]) && is_zero(fk_[f].w_r[r])) return 0;
+      const auto& [force, moment] = subtree_wrench(f);
+      return dot(force, o.v_r[r]) + dot(moment, w_newtonian(f, r));
+    }
+    ex sum = 0;
+    for (const PointLoad& l : point_loads_[f]) sum += dot(l.f, pk_[l.point].v_r[r]);
+    for (const FrameLoad& l : frame_loads_[f]) sum += dot(l.t, fk_[l.frame].w_r[r]);
+    for (int ch : children_[f]) sum += subtree_generalised_force(ch, r);
+    return sum;
+  }
+
+  void forcing_by_composites() {
+    for (size_t r = 0; r < nu_; ++r)
+      for (int f : children_[0]) F_[r] += subtree_generalised_force(f, r);
+  }
 
   void equations_of_motion() {
     M_.assign(nu_ * nu_, 0);
     F_.assign(nu_, 0);
-    // generalised inertia forces (and gravity) of each body
+    classify_tree();
+    mass_matrix_by_composites();
+    // loads: inertia forces (and gravity) of the bodies, then the active forces and torques
     for (const Body& b : s_.bodies) {
       const PointKin& c = pk_[b.mass_centre];
       const FrameKin& f = fk_[b.frame];
       Vec3 Iw = mul(b.inertia, f.w);
       Vec3 torque_star = define(add(mul(b.inertia, f.alpha0), cross(f.w, Iw)));  // I a0 + w x I w
       Vec3 force_star = define(sub(scale(b.mass, c.a0), scale(b.mass, s_.gravity)));  // m a0 - m g
-      for (size_t r = 0; r < nu_; ++r) {
-        F_[r] -= dot(force_star, c.v_r[r]) + dot(torque_star, f.w_r[r]);
-        Vec3 Iwr = mul(b.inertia, f.w_r[r]);
-        for (size_t q = 0; q <= r; ++q)
-          M_[r * nu_ + q] += b.mass * dot(c.v_r[r], c.v_r[q]) + dot(Iwr, f.w_r[q]);
-      }
+      add_force(b.mass_centre, scale(-1, force_star));
+      add_torque(b.frame, scale(-1, torque_star));
     }
-    // generalised active forces
     for (const Force& f : s_.forces) {
       Vec3 fN = define(to_newtonian(f.frame, f.vector));
-      apply_force(f.point, fN);
-      if (f.reaction >= 0) apply_force(f.reaction, scale(-1, fN));
+      add_force(f.point, fN);
+      if (f.reaction >= 0) add_force(f.reaction, scale(-1, fN));
     }
     for (const Torque& t : s_.torques) {
       Vec3 tN = to_newtonian(t.frame, t.vector);
-      apply_torque(t.frame_on, define(to_frame(t.frame_on, tN)));
-      if (t.reaction >= 0) apply_torque(t.reaction, define(scale(-1, to_frame(t.reaction, tN))));
+      add_torque(t.frame_on, define(to_frame(t.frame_on, tN)));
+      if (t.reaction >= 0) add_torque(t.reaction, define(scale(-1, to_frame(t.reaction, tN))));
     }
     for (const Spring& sp : s_.springs) {
       Vec3 d = sub(pk_[sp.a].r, pk_[sp.b].r), dd = sub(pk_[sp.a].v, pk_[sp.b].v);
@@ -271,9 +498,10 @@ class KanesMethod {
         fa = scale(-tension, e);
       }
       fa = define(fa);
-      apply_force(sp.a, fa);
-      apply_force(sp.b, scale(-1, fa));
+      add_force(sp.a, fa);
+      add_force(sp.b, scale(-1, fa));
     }
+    forcing_by_composites();
     // symmetric mass matrix from its lower triangle
     eq_.mass_matrix.assign(nu_ * nu_, 0);
     for (size_t r = 0; r < nu_; ++r)
@@ -377,6 +605,16 @@ class KanesMethod {
   std::vector<PointKin> pk_;
   std::vector<ex> M_, F_;
   Equations eq_;
+  std::vector<int> body_of_frame_;
+  std::vector<std::vector<int>> children_;
+  std::vector<std::vector<bool>> entry_, below_;
+  std::vector<bool> regular_, rigid_;
+  std::vector<Composite> composites_;
+  std::map<std::pair<int, size_t>, Vec3> w_n_;
+  std::map<std::pair<int, size_t>, std::pair<Vec3, Vec3>> inertia_twist_;
+  std::vector<std::vector<PointLoad>> point_loads_;
+  std::vector<std::vector<FrameLoad>> frame_loads_;
+  std::map<int, std::pair<Vec3, Vec3>> wrenches_;
 };
 
 }  // namespace
