@@ -7,8 +7,8 @@
 //   u (18): u1 u2 u3 u4 u5 u6 u7 u8 u9 u10 u11 u12 u22 u23 u24 u25 u26 u27
 //   r (12): ry1 rz1 ry3 rz3 ry5 rz5 rmtptq ranktq rknetq rhiptq rshotq relbtq
 //   p (88): ma mc me mg mi mj mk ml mr mew mgw mijw ia ic ie ig ii ij ik il ir iew igw iijw la lao lc1 lco1 lc2 lco2 le leo lg lgo li lio lj ljo lk lko ll llo lr lro lew lewo lgw lgwo lacc2 lacc3 lacc4 lacc5 lacc6 lacc1 lijwopercent thetarfoot AKJ shdist3 shdist2 shdist1 shdist0 ks6 kd6 ks7 kd7 ks8 kd8 ks9 kd9 ks11 kd11 ks13 kd13 ks15 kd15 ks16 kd16 epsr ksy1 ksy2 kdy1 ks1 ks17 kd1 ks2 ks3 kd2 g
-//   y (162): pop1_x pop1_y pop3_x pop3_y pop5_x pop5_y pop7_x pop7_y pop9_x pop9_y pop11_x pop11_y pop13_x pop13_y pop15_x pop15_y pop16_x pop16_y pop17_x pop17_y pop18_x pop18_y pop19_x pop19_y pop20_x pop20_y pop21_x pop21_y pop23_x pop23_y pop25_x pop25_y pop27_x pop27_y pop29_x pop29_y pop30_x pop30_y pop31_x pop31_y pop32_x pop32_y pop33_x pop33_y pop34_x pop34_y pop35_x pop35_y pop37_x pop37_y pop39_x pop39_y pop41_x pop41_y pop43_x pop43_y pop44_x pop44_y poao_x poao_y poco_x poco_y poeo_x poeo_y pogo_x pogo_y poio_x poio_y pojo_x pojo_y poko_x poko_y polo_x polo_y poro_x poro_y poewo_x poewo_y pogwo_x pogwo_y poijwo_x poijwo_y vop1_x vop1_y vop3_x vop3_y vop5_x vop5_y poCM_x poCM_y vocm_x vocm_y aocm_x aocm_y orientation ACA AEC AGE AIG mid_trunk_angle neck_angle ALJ ARL LTWM LTWMCM SHDIST r6x r6y rd6x rd6y stretch1 velocity1 rs1 stretch2 velocity2 rs3 stretch3 velocity3 rs5 stretch4 velocity4 rs7 stretch5 velocity5 rs9 stretch6 velocity6 rs10 GRFy GRFz GRFres CoP ap29_x ap29_y aop29 ap30_x ap30_y aop30 ap31_x ap31_y aop31 ap32_x ap32_y aop32 ap33_x ap33_y aop33 ap34_x ap34_y aop34 KECM PECM PEsew PEsgw PEsijw PEsjoint PEsT PEtot TENERGY LMOM_x LMOM_y AMOM_z
-// source hash: e64ba995e2643902
+//   y (181): pop1_x pop1_y pop3_x pop3_y pop5_x pop5_y pop7_x pop7_y pop9_x pop9_y pop11_x pop11_y pop13_x pop13_y pop15_x pop15_y pop16_x pop16_y pop17_x pop17_y pop18_x pop18_y pop19_x pop19_y pop20_x pop20_y pop21_x pop21_y pop23_x pop23_y pop25_x pop25_y pop27_x pop27_y pop29_x pop29_y pop30_x pop30_y pop31_x pop31_y pop32_x pop32_y pop33_x pop33_y pop34_x pop34_y pop35_x pop35_y pop37_x pop37_y pop39_x pop39_y pop41_x pop41_y pop43_x pop43_y pop44_x pop44_y poao_x poao_y poco_x poco_y poeo_x poeo_y pogo_x pogo_y poio_x poio_y pojo_x pojo_y poko_x poko_y polo_x polo_y poro_x poro_y poewo_x poewo_y pogwo_x pogwo_y poijwo_x poijwo_y vop1_x vop1_y vop3_x vop3_y vop5_x vop5_y poCM_x poCM_y vocm_x vocm_y aocm_x aocm_y orientation ACA AEC AGE AIG mid_trunk_angle neck_angle ALJ ARL LTWM LTWMCM SHDIST r6x r6y rd6x rd6y stretch1 velocity1 rs1 stretch2 velocity2 rs3 stretch3 velocity3 rs5 stretch4 velocity4 rs7 stretch5 velocity5 rs9 stretch6 velocity6 rs10 stretch7 velocity7 rsy11 stretch8 velocity8 rsy13 stretch9 velocity9 rsy15 stretch10 velocity10 rsz17 stretch_mt rs16 GRFy GRFz GRFres CoP ap29_x ap29_y aop29 ap30_x ap30_y aop30 ap31_x ap31_y aop31 ap32_x ap32_y aop32 ap33_x ap33_y aop33 ap34_x ap34_y aop34 KECM PECM PEsew PEsgw PEsijw PEsy11 PEsy13 PEsy15 PEs16 PEsz17 PEsjoint PEsT PEtot TENERGY LMOM_x LMOM_y AMOM_z
+// source hash: 816c888c45a8196e
 
 #include <cmath>
 
@@ -2254,70 +2254,89 @@ void outputs(double t, const double* kg_q, const double* kg_u, const double* kg_
   const double z352 = (z311*z309 - z310*z308)*z351;
   kg_y[126] = z352;
   kg_y[127] = -(z352*kd8*z350*z351 + ks8*z350*z350*z350);
+  kg_y[128] = 0.0;
+  kg_y[129] = 0.0;
+  kg_y[130] = 0.0;
+  kg_y[131] = 0.0;
+  kg_y[132] = 0.0;
+  kg_y[133] = 0.0;
+  kg_y[134] = 0.0;
+  kg_y[135] = 0.0;
+  kg_y[136] = 0.0;
+  kg_y[137] = 0.0;
+  kg_y[138] = 0.0;
+  kg_y[139] = 0.0;
+  kg_y[140] = 0.0;
+  kg_y[141] = 0.0;
   const double z353 = ry1 + ry3 + ry5;
-  kg_y[128] = z353;
+  kg_y[142] = z353;
   const double z354 = rz3 + rz5 + rz1;
-  kg_y[129] = z354;
+  kg_y[143] = z354;
   const double z355 = z354*z354;
-  kg_y[130] = std::sqrt((z355 + z353*z353));
-  kg_y[131] = z354*(rz5*z18 + q1*rz1 + rz3*z7)/(z355 + 9.9999999999999998e-13);
+  kg_y[144] = std::sqrt((z355 + z353*z353));
+  kg_y[145] = z354*(rz5*z18 + q1*rz1 + rz3*z7)/(z355 + 9.9999999999999998e-13);
   const double z356 = z9 + z95;
   const double z357 = z356*u25_dot + z356*u24_dot + z356*u23_dot + (z200*z200*lacc1*z14 - z256) + u1_dot - z356*u3_dot + z257;
-  kg_y[132] = z357;
+  kg_y[146] = z357;
   const double z358 = z6 - z94;
   const double z359 = u25_dot*z358 + (z200*z200*lacc1*z16 + z290) + z296 - u2_dot + z358*u23_dot - z358*u3_dot + u24_dot*z358;
-  kg_y[133] = -z359;
-  kg_y[134] = std::sqrt((z357*z357 + z359*z359));
+  kg_y[147] = -z359;
+  kg_y[148] = std::sqrt((z357*z357 + z359*z359));
   const double z360 = z258 - z98;
   const double z361 = z360*u25_dot + z360*u24_dot - (z96*z32*z204*z204 + z261) - z360*u3_dot + u1_dot + z264 + z257;
-  kg_y[135] = z361;
+  kg_y[149] = z361;
   const double z362 = z97 + z285;
   const double z363 = z96*z35*z204*z204 - z291 - u24_dot*z362 - u25_dot*z362 + z362*u3_dot - z296 + u2_dot - z297;
-  kg_y[136] = z363;
-  kg_y[137] = std::sqrt((z363*z363 + z361*z361));
+  kg_y[150] = z363;
+  kg_y[151] = std::sqrt((z363*z363 + z361*z361));
   const double z364 = z101 - z258;
   const double z365 = z99*z32*z204*z204 + z261 + z364*u25_dot - z364*u3_dot + u24_dot*z364 - u1_dot - z264 - z257;
-  kg_y[138] = -z365;
+  kg_y[152] = -z365;
   const double z366 = z100 + z285;
   const double z367 = u25_dot*z366 + u24_dot*z366 - (z99*z35*z204*z204 - z291) + z296 - u2_dot - z366*u3_dot + z297;
-  kg_y[139] = -z367;
-  kg_y[140] = std::sqrt((z367*z367 + z365*z365));
+  kg_y[153] = -z367;
+  kg_y[154] = std::sqrt((z367*z367 + z365*z365));
   const double z368 = z259 - z104;
   const double z369 = u25_dot*z368 + (z262 - z102*z212*z212*z45) + z263 + u1_dot - u3_dot*z368 + z264 + z257;
-  kg_y[141] = z369;
+  kg_y[155] = z369;
   const double z370 = z103 + z286;
   const double z371 = z287 + (z292 - z102*z212*z212*z48) + u25_dot*z370 - u3_dot*z370 + z296 - u2_dot + z297;
-  kg_y[142] = -z371;
-  kg_y[143] = std::sqrt((z371*z371 + z369*z369));
+  kg_y[156] = -z371;
+  kg_y[157] = std::sqrt((z371*z371 + z369*z369));
   const double z372 = z270 - lacc5*z214*z214*z55 + z263 + z269 + u3_dot*(z106 - z268) + u1_dot + z264 + z257;
-  kg_y[144] = z372;
+  kg_y[158] = z372;
   const double z373 = z287 + z289 - (z288 + z105)*u3_dot - (z293 + lacc5*z214*z214*z58) + z296 - u2_dot + z297;
-  kg_y[145] = -z373;
-  kg_y[146] = std::sqrt((z373*z373 + z372*z372));
+  kg_y[159] = -z373;
+  kg_y[160] = std::sqrt((z373*z373 + z372*z372));
   const double z374 = (z277 - z108)*u3_dot - 1.9933988149058552e+19*z263 - 1.9933988149058552e+19*z269 - 1.9933988149058552e+19*u1_dot + (z214*z214*z69*lacc6 + 1.9933988149058552e+19*z275) - 1.9933988149058552e+19*z264 - 1.9933988149058552e+19*z257;
-  kg_y[147] = -5.0165576126683323e-20*z374;
+  kg_y[161] = -5.0165576126683323e-20*z374;
   const double z375 = z287 + z289 - 5.0165576126683323e-20*(z214*z214*lacc6*z70 - z301) + z296 - u2_dot - 5.0165576126683323e-20*u3_dot*(z107 + 1.9933988149058552e+19*z302) + z297;
-  kg_y[148] = -z375;
-  kg_y[149] = std::sqrt((2.5165850281220594e-39*(z374*z374 + 3.9736388352680689e+38*z375*z375)));
+  kg_y[162] = -z375;
+  kg_y[163] = std::sqrt((2.5165850281220594e-39*(z374*z374 + 3.9736388352680689e+38*z375*z375)));
   const double z376 = mr*(z224*z224 + z249*z249) + (z238*z238 + z209*z209)*mew + (z250*z250 + z225*z225)*ml + mj*(z229*z229 + z245*z245) + mgw*(z241*z241 + z233*z233) + (z242*z242 + z226*z226)*mg + z214*z214*ii + mijw*(z218*z218 + z253*z253) + (z239*z239 + z210*z210)*ma + mi*(z252*z252 + z228*z228) + ia*z197*z197 + iijw*z217*z217 + ie*z204*z204 + me*(z227*z227 + z251*z251) + z232*z232*igw + z214*z214*ik + mk*(z247*z247 + z235*z235) + ic*z200*z200 + z223*z223*ir + iew*z205*z205 + il*z219*z219 + ij*z214*z214 + 0.25*(z246*z246 + z234*z234)*mc + z212*z212*ig;
-  kg_y[150] = 0.5*z376;
+  kg_y[164] = 0.5*z376;
   const double z377 = g*mj*z170 + 0.5*mc*g*z152 + me*g*z157 - g*ml*z178 - g*mg*z162 + 5.0165576126683323e-20*mk*g*z174 + g*ma*z144 + g*mijw*z196 - mew*g*z187 - z182*g*mr - mgw*g*z192 + mi*g*z166;
-  kg_y[151] = -z377;
+  kg_y[165] = -z377;
   const double z378 = (z323*z323 + z314*z314)*ks6;
-  kg_y[152] = 0.25*z378;
+  kg_y[166] = 0.25*z378;
   const double z379 = (z329*z329 + z337*z337)*ks7;
-  kg_y[153] = 0.25*z379;
+  kg_y[167] = 0.25*z379;
   const double z380 = (z343*z343 + z349*z349)*ks8;
-  kg_y[154] = 0.25*z380;
-  kg_y[155] = 0.0;
+  kg_y[168] = 0.25*z380;
+  kg_y[169] = 0.0;
+  kg_y[170] = 0.0;
+  kg_y[171] = 0.0;
+  kg_y[172] = 0.0;
+  kg_y[173] = 0.0;
+  kg_y[174] = 0.0;
   const double z381 = z380 + z379 + z378;
-  kg_y[156] = 0.25*z381;
+  kg_y[175] = 0.25*z381;
   const double z382 = z381 - 4.0*z377;
-  kg_y[157] = 0.25*z382;
-  kg_y[158] = 0.5*(z376 + 0.5*z382);
-  kg_y[159] = z236;
-  kg_y[160] = -z254;
-  kg_y[161] = -(mr*((z202 - z180)*z249 - (z182 + 5.0165576126683323e-20*z203)*z224) + 5.0165576126683323e-20*((z203 - 1.9933988149058552e+19*z196)*z218 + 1.9933988149058552e+19*z253*(z202 - z194))*mijw + mg*((z202 - z160)*z242 - z226*(z162 + 5.0165576126683323e-20*z203)) - ie*z204 + 0.5*((z202 - 0.5*z149)*z246 - 0.5*z234*(z152 - 1.0033115225336665e-19*z203))*mc - z232*igw - mew*(z238*(z202 + z185) + 5.0165576126683323e-20*z209*(z203 + 1.9933988149058552e+19*z187)) - z214*ii - iijw*z217 - (z251*(z202 + z155) - 5.0165576126683323e-20*z227*(z203 - 1.9933988149058552e+19*z157))*me - z212*ig - ia*z197 + mi*((z202 - z164)*z252 + 5.0165576126683323e-20*z228*(z203 - 1.9933988149058552e+19*z166)) - ij*z214 - 5.0165576126683323e-20*(z225*(z203 + 1.9933988149058552e+19*z178) + 1.9933988149058552e+19*(z176 - z202)*z250)*ml + 5.0165576126683323e-20*mk*(z235*(z203 - z174) - 1.9933988149058552e+19*z247*(z172 - z202)) + mgw*((z192 + 5.0165576126683323e-20*z203)*z233 - z241*(z190 - z202)) - z223*ir + (z245*(z202 - z168) + 5.0165576126683323e-20*z229*(z203 - 1.9933988149058552e+19*z170))*mj - 5.0165576126683323e-20*(z210*(z203 - 1.9933988149058552e+19*z144) + 1.9933988149058552e+19*z239*(z142 - z202))*ma - ic*z200 - z214*ik - iew*z205 - il*z219);
+  kg_y[176] = 0.25*z382;
+  kg_y[177] = 0.5*(z376 + 0.5*z382);
+  kg_y[178] = z236;
+  kg_y[179] = -z254;
+  kg_y[180] = -(mr*((z202 - z180)*z249 - (z182 + 5.0165576126683323e-20*z203)*z224) + 5.0165576126683323e-20*((z203 - 1.9933988149058552e+19*z196)*z218 + 1.9933988149058552e+19*z253*(z202 - z194))*mijw + mg*((z202 - z160)*z242 - z226*(z162 + 5.0165576126683323e-20*z203)) - ie*z204 + 0.5*((z202 - 0.5*z149)*z246 - 0.5*z234*(z152 - 1.0033115225336665e-19*z203))*mc - z232*igw - mew*(z238*(z202 + z185) + 5.0165576126683323e-20*z209*(z203 + 1.9933988149058552e+19*z187)) - z214*ii - iijw*z217 - (z251*(z202 + z155) - 5.0165576126683323e-20*z227*(z203 - 1.9933988149058552e+19*z157))*me - z212*ig - ia*z197 + mi*((z202 - z164)*z252 + 5.0165576126683323e-20*z228*(z203 - 1.9933988149058552e+19*z166)) - ij*z214 - 5.0165576126683323e-20*(z225*(z203 + 1.9933988149058552e+19*z178) + 1.9933988149058552e+19*(z176 - z202)*z250)*ml + 5.0165576126683323e-20*mk*(z235*(z203 - z174) - 1.9933988149058552e+19*z247*(z172 - z202)) + mgw*((z192 + 5.0165576126683323e-20*z203)*z233 - z241*(z190 - z202)) - z223*ir + (z245*(z202 - z168) + 5.0165576126683323e-20*z229*(z203 - 1.9933988149058552e+19*z170))*mj - 5.0165576126683323e-20*(z210*(z203 - 1.9933988149058552e+19*z144) + 1.9933988149058552e+19*z239*(z142 - z202))*ma - ic*z200 - z214*ik - iew*z205 - il*z219);
 }
 
 const char* const q_names[] = {"q1", "q2", "q3", "q4", "q5", "q6", "q7", "q8", "q9", "q10", "q11", "q12", "q22", "q23", "q24", "q25", "q26", "q27"};
@@ -2326,13 +2345,13 @@ const char* const input_names[] = {"ry1", "rz1", "ry3", "rz3", "ry5", "rz5", "rm
 const char* const parameter_names[] = {"ma", "mc", "me", "mg", "mi", "mj", "mk", "ml", "mr", "mew", "mgw", "mijw", "ia", "ic", "ie", "ig", "ii", "ij", "ik", "il", "ir", "iew", "igw", "iijw", "la", "lao", "lc1", "lco1", "lc2", "lco2", "le", "leo", "lg", "lgo", "li", "lio", "lj", "ljo", "lk", "lko", "ll", "llo", "lr", "lro", "lew", "lewo", "lgw", "lgwo", "lacc2", "lacc3", "lacc4", "lacc5", "lacc6", "lacc1", "lijwopercent", "thetarfoot", "AKJ", "shdist3", "shdist2", "shdist1", "shdist0", "ks6", "kd6", "ks7", "kd7", "ks8", "kd8", "ks9", "kd9", "ks11", "kd11", "ks13", "kd13", "ks15", "kd15", "ks16", "kd16", "epsr", "ksy1", "ksy2", "kdy1", "ks1", "ks17", "kd1", "ks2", "ks3", "kd2", "g"};
 const char* const parameter_units[] = {"kg", "kg", "kg", "kg", "kg", "kg", "kg", "kg", "kg", "kg", "kg", "kg", "kg m^2", "kg m^2", "kg m^2", "kg m^2", "kg m^2", "kg m^2", "kg m^2", "kg m^2", "kg m^2", "kg m^2", "kg m^2", "kg m^2", "m", "m", "m", "m", "m", "m", "m", "m", "m", "m", "m", "m", "m", "m", "m", "m", "m", "m", "m", "m", "m", "m", "m", "m", "m", "m", "m", "m", "m", "m", "1", "rad", "rad", "m", "m", "m", "m", "N/m^3", "N s/m", "N/m^3", "N s/m", "N/m^3", "N s/m", "N/m^3", "N s/m", "N/m^3", "N s/m", "N/m^3", "N s/m", "N/m^3", "N s/m", "N/m^3", "N s/m", "m", "N/m", "N/m^2", "N s/m", "N/m", "N/m^2", "N s/m", "N/m", "N/m^2", "N s/m", "m/s^2"};
 const double parameter_defaults[] = {0.47655599999999998, 2.293174, 2.620873, 2.8721049999999999, 3.7737620000000001, 1.6431210000000001, 5.6111789999999999, 6.3229680000000004, 3.7099660000000001, 7.9213979999999999, 22.200949000000001, 29.875969999999999, 0.00030800000000000001, 0.0059199999999999999, 0.045220000000000003, 0.048319000000000001, 0.057411999999999998, 0.0056090000000000003, 0.034402000000000002, 0.058771999999999998, 0.056781999999999999, 0.109014, 0.37238700000000002, 0.62865800000000005, 0.084500000000000006, 0.035313999999999998, 0.13900000000000001, 0.062609999999999999, 0.18049999999999999, 0.081301999999999999, 0.45250000000000001, 0.22625000000000001, 0.44650000000000001, 0.22325, 0.41799999999999998, 0.20899999999999999, 0.182, 0.090999999999999998, 0.26900000000000002, 0.13621, 0.32300000000000001, 0.13805700000000001, 0.46899999999999997, 0.16780300000000001, 0.45250000000000001, 0.18004000000000001, 0.44650000000000001, 0.18459600000000001, 0.36875000000000002, 0.073749999999999996, 0.39450000000000002, 0.0040000000000000001, 0.035000000000000003, 0.016, 0.65468099999999996, 0.88818900000000001, 2.654652, -0.0091559999999999992, 0.044942000000000003, -0.0059119999999999997, 0.491396, 1000000, 1000, 1000000, 1000, 1000000, 1000, 10000000, 1000, 10000000, 1000, 10000000, 1000, 10000000, 1000, 10000000, 1000, 0.0001, 50, 50, 10, 1000, 1000000, 100, 50, 0, 0, -9.8171800000000005};
-const char* const output_names[] = {"pop1_x", "pop1_y", "pop3_x", "pop3_y", "pop5_x", "pop5_y", "pop7_x", "pop7_y", "pop9_x", "pop9_y", "pop11_x", "pop11_y", "pop13_x", "pop13_y", "pop15_x", "pop15_y", "pop16_x", "pop16_y", "pop17_x", "pop17_y", "pop18_x", "pop18_y", "pop19_x", "pop19_y", "pop20_x", "pop20_y", "pop21_x", "pop21_y", "pop23_x", "pop23_y", "pop25_x", "pop25_y", "pop27_x", "pop27_y", "pop29_x", "pop29_y", "pop30_x", "pop30_y", "pop31_x", "pop31_y", "pop32_x", "pop32_y", "pop33_x", "pop33_y", "pop34_x", "pop34_y", "pop35_x", "pop35_y", "pop37_x", "pop37_y", "pop39_x", "pop39_y", "pop41_x", "pop41_y", "pop43_x", "pop43_y", "pop44_x", "pop44_y", "poao_x", "poao_y", "poco_x", "poco_y", "poeo_x", "poeo_y", "pogo_x", "pogo_y", "poio_x", "poio_y", "pojo_x", "pojo_y", "poko_x", "poko_y", "polo_x", "polo_y", "poro_x", "poro_y", "poewo_x", "poewo_y", "pogwo_x", "pogwo_y", "poijwo_x", "poijwo_y", "vop1_x", "vop1_y", "vop3_x", "vop3_y", "vop5_x", "vop5_y", "poCM_x", "poCM_y", "vocm_x", "vocm_y", "aocm_x", "aocm_y", "orientation", "ACA", "AEC", "AGE", "AIG", "mid_trunk_angle", "neck_angle", "ALJ", "ARL", "LTWM", "LTWMCM", "SHDIST", "r6x", "r6y", "rd6x", "rd6y", "stretch1", "velocity1", "rs1", "stretch2", "velocity2", "rs3", "stretch3", "velocity3", "rs5", "stretch4", "velocity4", "rs7", "stretch5", "velocity5", "rs9", "stretch6", "velocity6", "rs10", "GRFy", "GRFz", "GRFres", "CoP", "ap29_x", "ap29_y", "aop29", "ap30_x", "ap30_y", "aop30", "ap31_x", "ap31_y", "aop31", "ap32_x", "ap32_y", "aop32", "ap33_x", "ap33_y", "aop33", "ap34_x", "ap34_y", "aop34", "KECM", "PECM", "PEsew", "PEsgw", "PEsijw", "PEsjoint", "PEsT", "PEtot", "TENERGY", "LMOM_x", "LMOM_y", "AMOM_z"};
+const char* const output_names[] = {"pop1_x", "pop1_y", "pop3_x", "pop3_y", "pop5_x", "pop5_y", "pop7_x", "pop7_y", "pop9_x", "pop9_y", "pop11_x", "pop11_y", "pop13_x", "pop13_y", "pop15_x", "pop15_y", "pop16_x", "pop16_y", "pop17_x", "pop17_y", "pop18_x", "pop18_y", "pop19_x", "pop19_y", "pop20_x", "pop20_y", "pop21_x", "pop21_y", "pop23_x", "pop23_y", "pop25_x", "pop25_y", "pop27_x", "pop27_y", "pop29_x", "pop29_y", "pop30_x", "pop30_y", "pop31_x", "pop31_y", "pop32_x", "pop32_y", "pop33_x", "pop33_y", "pop34_x", "pop34_y", "pop35_x", "pop35_y", "pop37_x", "pop37_y", "pop39_x", "pop39_y", "pop41_x", "pop41_y", "pop43_x", "pop43_y", "pop44_x", "pop44_y", "poao_x", "poao_y", "poco_x", "poco_y", "poeo_x", "poeo_y", "pogo_x", "pogo_y", "poio_x", "poio_y", "pojo_x", "pojo_y", "poko_x", "poko_y", "polo_x", "polo_y", "poro_x", "poro_y", "poewo_x", "poewo_y", "pogwo_x", "pogwo_y", "poijwo_x", "poijwo_y", "vop1_x", "vop1_y", "vop3_x", "vop3_y", "vop5_x", "vop5_y", "poCM_x", "poCM_y", "vocm_x", "vocm_y", "aocm_x", "aocm_y", "orientation", "ACA", "AEC", "AGE", "AIG", "mid_trunk_angle", "neck_angle", "ALJ", "ARL", "LTWM", "LTWMCM", "SHDIST", "r6x", "r6y", "rd6x", "rd6y", "stretch1", "velocity1", "rs1", "stretch2", "velocity2", "rs3", "stretch3", "velocity3", "rs5", "stretch4", "velocity4", "rs7", "stretch5", "velocity5", "rs9", "stretch6", "velocity6", "rs10", "stretch7", "velocity7", "rsy11", "stretch8", "velocity8", "rsy13", "stretch9", "velocity9", "rsy15", "stretch10", "velocity10", "rsz17", "stretch_mt", "rs16", "GRFy", "GRFz", "GRFres", "CoP", "ap29_x", "ap29_y", "aop29", "ap30_x", "ap30_y", "aop30", "ap31_x", "ap31_y", "aop31", "ap32_x", "ap32_y", "aop32", "ap33_x", "ap33_y", "aop33", "ap34_x", "ap34_y", "aop34", "KECM", "PECM", "PEsew", "PEsgw", "PEsijw", "PEsy11", "PEsy13", "PEsy15", "PEs16", "PEsz17", "PEsjoint", "PEsT", "PEtot", "TENERGY", "LMOM_x", "LMOM_y", "AMOM_z"};
 const double q_initial[] = {0, 0, 1.4301999999999999, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
 const double u_initial[] = {0.6089, -3.6818, -0.5252, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
 
 const kanegen_model_abi model_abi = {
-    KANEGEN_MODEL_ABI_VERSION, "drop_jump_pin", "models/drop_jump/pin.toml", "e64ba995e2643902",
-    18, 18, 12, 88, 162,
+    KANEGEN_MODEL_ABI_VERSION, "drop_jump_pin", "models/drop_jump/pin.toml", "816c888c45a8196e",
+    18, 18, 12, 88, 181,
     q_names, u_names, input_names, parameter_names, parameter_units, parameter_defaults, output_names,
     q_initial, u_initial, 1,
     mass_matrix_forcing, mass_matrix, kinematics, outputs,

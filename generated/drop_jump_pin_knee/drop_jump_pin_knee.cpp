@@ -7,8 +7,8 @@
 //   u (25): u1 u2 u3 u4 u5 u6 u7 u8 u9 u10 u11 u12 u13 u14 u17 u18 u19 u20 u21 u22 u23 u24 u25 u26 u27
 //   r (12): ry1 rz1 ry3 rz3 ry5 rz5 rmtptq ranktq rknetq rhiptq rshotq relbtq
 //   p (88): ma mc me mg mi mj mk ml mr mew mgw mijw ia ic ie ig ii ij ik il ir iew igw iijw la lao lc1 lco1 lc2 lco2 le leo lg lgo li lio lj ljo lk lko ll llo lr lro lew lewo lgw lgwo lacc2 lacc3 lacc4 lacc5 lacc6 lacc1 lijwopercent thetarfoot AKJ shdist3 shdist2 shdist1 shdist0 ks6 kd6 ks7 kd7 ks8 kd8 ks9 kd9 ks11 kd11 ks13 kd13 ks15 kd15 ks16 kd16 epsr ksy1 ksy2 kdy1 ks1 ks17 kd1 ks2 ks3 kd2 g
-//   y (177): pop1_x pop1_y pop3_x pop3_y pop5_x pop5_y pop7_x pop7_y pop9_x pop9_y pop11_x pop11_y pop13_x pop13_y pop15_x pop15_y pop16_x pop16_y pop17_x pop17_y pop18_x pop18_y pop19_x pop19_y pop20_x pop20_y pop21_x pop21_y pop23_x pop23_y pop25_x pop25_y pop27_x pop27_y pop29_x pop29_y pop30_x pop30_y pop31_x pop31_y pop32_x pop32_y pop33_x pop33_y pop34_x pop34_y pop35_x pop35_y pop37_x pop37_y pop39_x pop39_y pop41_x pop41_y pop43_x pop43_y pop44_x pop44_y poao_x poao_y poco_x poco_y poeo_x poeo_y pogo_x pogo_y poio_x poio_y pojo_x pojo_y poko_x poko_y polo_x polo_y poro_x poro_y poewo_x poewo_y pogwo_x pogwo_y poijwo_x poijwo_y vop1_x vop1_y vop3_x vop3_y vop5_x vop5_y poCM_x poCM_y vocm_x vocm_y aocm_x aocm_y orientation ACA AEC AGE AIG mid_trunk_angle neck_angle ALJ ARL LTWM LTWMCM SHDIST r6x r6y rd6x rd6y stretch1 velocity1 rs1 stretch2 velocity2 rs3 stretch3 velocity3 rs5 stretch4 velocity4 rs7 stretch5 velocity5 rs9 stretch6 velocity6 rs10 stretch7 velocity7 rsy11 stretch9 velocity9 rsy15 stretch10 velocity10 rsz17 stretch_mt rs16 GRFy GRFz GRFres CoP ap29_x ap29_y aop29 ap30_x ap30_y aop30 ap31_x ap31_y aop31 ap32_x ap32_y aop32 ap33_x ap33_y aop33 ap34_x ap34_y aop34 KECM PECM PEsew PEsgw PEsijw PEsy11 PEsy15 PEs16 PEsz17 PEsjoint PEsT PEtot TENERGY LMOM_x LMOM_y AMOM_z
-// source hash: 21170cc4c03c3d48
+//   y (181): pop1_x pop1_y pop3_x pop3_y pop5_x pop5_y pop7_x pop7_y pop9_x pop9_y pop11_x pop11_y pop13_x pop13_y pop15_x pop15_y pop16_x pop16_y pop17_x pop17_y pop18_x pop18_y pop19_x pop19_y pop20_x pop20_y pop21_x pop21_y pop23_x pop23_y pop25_x pop25_y pop27_x pop27_y pop29_x pop29_y pop30_x pop30_y pop31_x pop31_y pop32_x pop32_y pop33_x pop33_y pop34_x pop34_y pop35_x pop35_y pop37_x pop37_y pop39_x pop39_y pop41_x pop41_y pop43_x pop43_y pop44_x pop44_y poao_x poao_y poco_x poco_y poeo_x poeo_y pogo_x pogo_y poio_x poio_y pojo_x pojo_y poko_x poko_y polo_x polo_y poro_x poro_y poewo_x poewo_y pogwo_x pogwo_y poijwo_x poijwo_y vop1_x vop1_y vop3_x vop3_y vop5_x vop5_y poCM_x poCM_y vocm_x vocm_y aocm_x aocm_y orientation ACA AEC AGE AIG mid_trunk_angle neck_angle ALJ ARL LTWM LTWMCM SHDIST r6x r6y rd6x rd6y stretch1 velocity1 rs1 stretch2 velocity2 rs3 stretch3 velocity3 rs5 stretch4 velocity4 rs7 stretch5 velocity5 rs9 stretch6 velocity6 rs10 stretch7 velocity7 rsy11 stretch8 velocity8 rsy13 stretch9 velocity9 rsy15 stretch10 velocity10 rsz17 stretch_mt rs16 GRFy GRFz GRFres CoP ap29_x ap29_y aop29 ap30_x ap30_y aop30 ap31_x ap31_y aop31 ap32_x ap32_y aop32 ap33_x ap33_y aop33 ap34_x ap34_y aop34 KECM PECM PEsew PEsgw PEsijw PEsy11 PEsy13 PEsy15 PEs16 PEsz17 PEsjoint PEsT PEtot TENERGY LMOM_x LMOM_y AMOM_z
+// source hash: d131dd7f048f4901
 
 #include <cmath>
 
@@ -3155,99 +3155,103 @@ void outputs(double t, const double* kg_q, const double* kg_u, const double* kg_
   const double z397 = z396*(u13*q13 + q14*u14);
   kg_y[129] = z397;
   kg_y[130] = -(z397*z396*z395*kd9 + ks9*z395*z395*z395);
+  kg_y[131] = 0.0;
+  kg_y[132] = 0.0;
+  kg_y[133] = 0.0;
   const double z398 = q18*q18;
   const double z399 = q17*q17;
   const double z400 = z398 + z399;
   const double z401 = std::sqrt(z400);
-  kg_y[131] = z401;
+  kg_y[134] = z401;
   const double z402 = (1.0/std::sqrt((z355 + z398 + z399)));
   const double z403 = z402*(q18*u18 + q17*u17);
-  kg_y[132] = z403;
-  kg_y[133] = -(z402*kd13*z403*z401 + ks13*z401*z401*z401);
+  kg_y[135] = z403;
+  kg_y[136] = -(z402*kd13*z403*z401 + ks13*z401*z401*z401);
   const double z404 = q21*q21;
   const double z405 = q20*q20;
   const double z406 = z404 + z405;
   const double z407 = std::sqrt(z406);
-  kg_y[134] = z407;
+  kg_y[137] = z407;
   const double z408 = (1.0/std::sqrt((z355 + z404 + z405)));
   const double z409 = z408*(u21*q21 + q20*u20);
-  kg_y[135] = z409;
-  kg_y[136] = -(kd16*z408*z409*z407 + ks16*z407*z407*z407);
-  kg_y[137] = std::fabs(q19);
-  kg_y[138] = -(ks15*q19*q19*q19 + u19*kd15);
+  kg_y[138] = z409;
+  kg_y[139] = -(kd16*z408*z409*z407 + ks16*z407*z407*z407);
+  kg_y[140] = std::fabs(q19);
+  kg_y[141] = -(ks15*q19*q19*q19 + u19*kd15);
   const double z410 = ry1 + ry3 + ry5;
-  kg_y[139] = z410;
+  kg_y[142] = z410;
   const double z411 = rz3 + rz5 + rz1;
-  kg_y[140] = z411;
+  kg_y[143] = z411;
   const double z412 = z411*z411;
-  kg_y[141] = std::sqrt((z412 + z410*z410));
-  kg_y[142] = z411*(rz5*z18 + q1*rz1 + rz3*z7)/(z412 + 9.9999999999999998e-13);
+  kg_y[144] = std::sqrt((z412 + z410*z410));
+  kg_y[145] = z411*(rz5*z18 + q1*rz1 + rz3*z7)/(z412 + 9.9999999999999998e-13);
   const double z413 = z9 + z105;
   const double z414 = z413*u25_dot + z413*u24_dot + z413*u23_dot + (z210*z210*lacc1*z14 - z275) + u1_dot - z413*u3_dot + z276;
-  kg_y[143] = z414;
+  kg_y[146] = z414;
   const double z415 = z6 - z104;
   const double z416 = u25_dot*z415 + (z210*z210*lacc1*z16 + z322) + z326 - u2_dot + z415*u23_dot - z415*u3_dot + u24_dot*z415;
-  kg_y[144] = -z416;
-  kg_y[145] = std::sqrt((z414*z414 + z416*z416));
+  kg_y[147] = -z416;
+  kg_y[148] = std::sqrt((z414*z414 + z416*z416));
   const double z417 = z279 - z108;
   const double z418 = z278 + (z106*z34*z216*z216 - z288) - z417*u25_dot - z417*u24_dot + z284 + z417*u3_dot - u1_dot - z298 - z276;
-  kg_y[146] = -z418;
+  kg_y[149] = -z418;
   const double z419 = z107 + z318;
   const double z420 = z317 + u24_dot*z419 + u25_dot*z419 - (z323 + z106*z37*z216*z216) - z419*u3_dot - z325 + z326 - u2_dot + z327;
-  kg_y[147] = -z420;
-  kg_y[148] = std::sqrt((z418*z418 + z420*z420));
+  kg_y[150] = -z420;
+  kg_y[151] = std::sqrt((z418*z418 + z420*z420));
   const double z421 = z111 - z279;
   const double z422 = z109*z34*z216*z216 - z288 + z278 + z284 + z421*u25_dot - z421*u3_dot + u24_dot*z421 - u1_dot - z298 - z276;
-  kg_y[149] = -z422;
+  kg_y[152] = -z422;
   const double z423 = z110 + z318;
   const double z424 = z317 + u25_dot*z423 - (z109*z37*z216*z216 + z323) + u24_dot*z423 - z325 + z326 - u2_dot - z423*u3_dot + z327;
-  kg_y[150] = -z424;
-  kg_y[151] = std::sqrt((z422*z422 + z424*z424));
+  kg_y[153] = -z424;
+  kg_y[154] = std::sqrt((z422*z422 + z424*z424));
   const double z425 = z280 - z114;
   const double z426 = z278 - u25_dot*z425 + z284 - z295 - u1_dot - (z289 - z112*z217*z217*z47) + u3_dot*z425 - z298 - z276;
-  kg_y[152] = -z426;
+  kg_y[155] = -z426;
   const double z427 = z113 + z319;
   const double z428 = z317 + z321 - (z324 + z112*z217*z217*z50) + u25_dot*z427 - u3_dot*z427 - z325 + z326 - u2_dot + z327;
-  kg_y[153] = -z428;
-  kg_y[154] = std::sqrt((z426*z426 + z428*z428));
+  kg_y[156] = -z428;
+  kg_y[157] = std::sqrt((z426*z426 + z428*z428));
   const double z429 = z278 + (lacc5*z219*z219*z59 + z291) + z284 - z294 - z295 - z296 - z297 - u3_dot*(z116 - z281) - u1_dot - z298 - z276;
-  kg_y[155] = -z429;
+  kg_y[158] = -z429;
   const double z430 = z317 + z321 - (z332 + lacc5*z219*z219*z62) + z329 - z330 - (z328 + z115)*u3_dot + z331 - z325 + z326 - u2_dot + z327;
-  kg_y[156] = -z430;
-  kg_y[157] = std::sqrt((z430*z430 + z429*z429));
+  kg_y[159] = -z430;
+  kg_y[160] = std::sqrt((z430*z430 + z429*z429));
   const double z431 = z277 - z278 - z284 + z294 + z295 + z296 + z297 + u1_dot + 5.0165576126683323e-20*(z118 - z283)*u3_dot + z298 - (z293 + 5.0165576126683323e-20*z219*z219*z77*lacc6) + z276;
-  kg_y[158] = z431;
+  kg_y[161] = z431;
   const double z432 = z317 + z321 + z336 - (z338 + 5.0165576126683323e-20*z117)*u3_dot + 5.0165576126683323e-20*(z340 - z219*z219*lacc6*z78) + z329 - z330 + z331 - z325 + z326 - u2_dot + z327;
-  kg_y[159] = -z432;
-  kg_y[160] = std::sqrt((z432*z432 + z431*z431));
+  kg_y[162] = -z432;
+  kg_y[163] = std::sqrt((z432*z432 + z431*z431));
   const double z433 = mijw*(z261*z261 + z234*z234) + z219*z219*ii + (z256*z256 + z214*z214)*ma + ia*z207*z207 + (z246*z246 + z268*z268)*mr + mgw*(z262*z262 + z238*z238) + iijw*z231*z231 + ie*z216*z216 + mk*(z228*z228 + 2.5165850281220594e-39*z266*z266) + (z272*z272 + z250*z250)*ml + mi*(z229*z229 + z269*z269) + z237*z237*igw + z219*z219*ik + ic*z210*z210 + z245*z245*ir + me*(z230*z230 + z271*z271) + iew*z251*z251 + il*z244*z244 + ij*z219*z219 + mew*(z254*z254 + z258*z258) + 0.25*(z270*z270 + z249*z249)*mc + z217*z217*ig + (z264*z264 + 2.5165850281220594e-39*z248*z248)*mj + (z247*z247 + z265*z265)*mg;
-  kg_y[161] = 0.5*z433;
+  kg_y[164] = 0.5*z433;
   const double z434 = g*z188*ml - 0.5*mc*g*z162 + mi*g*z176 + me*z167*g + z206*g*mijw + 5.0165576126683323e-20*mk*g*z184 + g*z180*mj - g*ma*z154 + z202*mgw*g + g*mr*z192 + z197*mew*g + g*mg*z172;
-  kg_y[162] = z434;
+  kg_y[165] = z434;
   const double z435 = (z362*z362 + z353*z353)*ks6;
-  kg_y[163] = 0.25*z435;
+  kg_y[166] = 0.25*z435;
   const double z436 = (z368*z368 + z376*z376)*ks7;
-  kg_y[164] = 0.25*z436;
+  kg_y[167] = 0.25*z436;
   const double z437 = ks8*(z382*z382 + z388*z388);
-  kg_y[165] = 0.25*z437;
+  kg_y[168] = 0.25*z437;
   const double z438 = z394*z394*ks9;
-  kg_y[166] = 0.25*z438;
+  kg_y[169] = 0.25*z438;
+  kg_y[170] = 0.0;
   const double z439 = z400*z400*ks13;
-  kg_y[167] = 0.25*z439;
+  kg_y[171] = 0.25*z439;
   const double z440 = ks15*q19*q19*q19*q19;
-  kg_y[168] = 0.25*z440;
+  kg_y[172] = 0.25*z440;
   const double z441 = z406*z406*ks16;
-  kg_y[169] = 0.25*z441;
+  kg_y[173] = 0.25*z441;
   const double z442 = z438 + z440 + z441 + z439;
-  kg_y[170] = 0.25*z442;
+  kg_y[174] = 0.25*z442;
   const double z443 = z437 + z442 + z436 + z435;
-  kg_y[171] = 0.25*z443;
+  kg_y[175] = 0.25*z443;
   const double z444 = z434 + 0.25*z443;
-  kg_y[172] = z444;
-  kg_y[173] = z444 + 0.5*z433;
-  kg_y[174] = z255;
-  kg_y[175] = z273;
-  kg_y[176] = 5.0165576126683323e-20*(mk*(z266*(z212 + 5.0165576126683323e-20*z182) + (z184 - 1.9933988149058552e+19*z213)*z228) + 1.9933988149058552e+19*((z212 + z178)*z264 - 5.0165576126683323e-20*(z180 - z213)*z248)*mj - 1.9933988149058552e+19*(z250*(z188 - z213) + (z186 - z212)*z272)*ml + 1.9933988149058552e+19*mi*((z176 - z213)*z229 - z269*(z174 - z212)) + 1.9933988149058552e+19*((z204 + z212)*z261 + (z206 - z213)*z234)*mijw + 1.9933988149058552e+19*(z246*(z213 - z192) - z268*(z190 - z212))*mr + 1.9933988149058552e+19*me*((z212 - z165)*z271 - z230*(z167 - z213)) + 1.9933988149058552e+19*ie*z216 + 1.9933988149058552e+19*z237*igw + 1.9933988149058552e+19*(z265*(z212 - z170) + z247*(z172 - z213))*mg + 1.9933988149058552e+19*ma*(z256*(z152 + z212) - z214*(z154 + z213)) + 1.9933988149058552e+19*z219*ii + 1.9933988149058552e+19*iijw*z231 + 1.9933988149058552e+19*z217*ig + 1.9933988149058552e+19*ia*z207 + 1.9933988149058552e+19*mew*((z212 - z195)*z258 + z254*(z197 - z213)) + 1.9933988149058552e+19*ij*z219 + 1.9933988149058552e+19*z245*ir + 1.9933988149058552e+19*((z200 + z212)*z262 + (z202 - z213)*z238)*mgw + 1.9933988149058552e+19*ic*z210 + 1.9933988149058552e+19*z219*ik + 1.9933988149058552e+19*iew*z251 + 9.9669940745292759e+18*mc*(z270*(z212 + 0.5*z159) + 0.5*z249*(z162 + 2.0*z213)) + 1.9933988149058552e+19*il*z244);
+  kg_y[176] = z444;
+  kg_y[177] = z444 + 0.5*z433;
+  kg_y[178] = z255;
+  kg_y[179] = z273;
+  kg_y[180] = 5.0165576126683323e-20*(mk*(z266*(z212 + 5.0165576126683323e-20*z182) + (z184 - 1.9933988149058552e+19*z213)*z228) + 1.9933988149058552e+19*((z212 + z178)*z264 - 5.0165576126683323e-20*(z180 - z213)*z248)*mj - 1.9933988149058552e+19*(z250*(z188 - z213) + (z186 - z212)*z272)*ml + 1.9933988149058552e+19*mi*((z176 - z213)*z229 - z269*(z174 - z212)) + 1.9933988149058552e+19*((z204 + z212)*z261 + (z206 - z213)*z234)*mijw + 1.9933988149058552e+19*(z246*(z213 - z192) - z268*(z190 - z212))*mr + 1.9933988149058552e+19*me*((z212 - z165)*z271 - z230*(z167 - z213)) + 1.9933988149058552e+19*ie*z216 + 1.9933988149058552e+19*z237*igw + 1.9933988149058552e+19*(z265*(z212 - z170) + z247*(z172 - z213))*mg + 1.9933988149058552e+19*ma*(z256*(z152 + z212) - z214*(z154 + z213)) + 1.9933988149058552e+19*z219*ii + 1.9933988149058552e+19*iijw*z231 + 1.9933988149058552e+19*z217*ig + 1.9933988149058552e+19*ia*z207 + 1.9933988149058552e+19*mew*((z212 - z195)*z258 + z254*(z197 - z213)) + 1.9933988149058552e+19*ij*z219 + 1.9933988149058552e+19*z245*ir + 1.9933988149058552e+19*((z200 + z212)*z262 + (z202 - z213)*z238)*mgw + 1.9933988149058552e+19*ic*z210 + 1.9933988149058552e+19*z219*ik + 1.9933988149058552e+19*iew*z251 + 9.9669940745292759e+18*mc*(z270*(z212 + 0.5*z159) + 0.5*z249*(z162 + 2.0*z213)) + 1.9933988149058552e+19*il*z244);
 }
 
 const char* const q_names[] = {"q1", "q2", "q3", "q4", "q5", "q6", "q7", "q8", "q9", "q10", "q11", "q12", "q13", "q14", "q17", "q18", "q19", "q20", "q21", "q22", "q23", "q24", "q25", "q26", "q27"};
@@ -3256,13 +3260,13 @@ const char* const input_names[] = {"ry1", "rz1", "ry3", "rz3", "ry5", "rz5", "rm
 const char* const parameter_names[] = {"ma", "mc", "me", "mg", "mi", "mj", "mk", "ml", "mr", "mew", "mgw", "mijw", "ia", "ic", "ie", "ig", "ii", "ij", "ik", "il", "ir", "iew", "igw", "iijw", "la", "lao", "lc1", "lco1", "lc2", "lco2", "le", "leo", "lg", "lgo", "li", "lio", "lj", "ljo", "lk", "lko", "ll", "llo", "lr", "lro", "lew", "lewo", "lgw", "lgwo", "lacc2", "lacc3", "lacc4", "lacc5", "lacc6", "lacc1", "lijwopercent", "thetarfoot", "AKJ", "shdist3", "shdist2", "shdist1", "shdist0", "ks6", "kd6", "ks7", "kd7", "ks8", "kd8", "ks9", "kd9", "ks11", "kd11", "ks13", "kd13", "ks15", "kd15", "ks16", "kd16", "epsr", "ksy1", "ksy2", "kdy1", "ks1", "ks17", "kd1", "ks2", "ks3", "kd2", "g"};
 const char* const parameter_units[] = {"kg", "kg", "kg", "kg", "kg", "kg", "kg", "kg", "kg", "kg", "kg", "kg", "kg m^2", "kg m^2", "kg m^2", "kg m^2", "kg m^2", "kg m^2", "kg m^2", "kg m^2", "kg m^2", "kg m^2", "kg m^2", "kg m^2", "m", "m", "m", "m", "m", "m", "m", "m", "m", "m", "m", "m", "m", "m", "m", "m", "m", "m", "m", "m", "m", "m", "m", "m", "m", "m", "m", "m", "m", "m", "1", "rad", "rad", "m", "m", "m", "m", "N/m^3", "N s/m", "N/m^3", "N s/m", "N/m^3", "N s/m", "N/m^3", "N s/m", "N/m^3", "N s/m", "N/m^3", "N s/m", "N/m^3", "N s/m", "N/m^3", "N s/m", "m", "N/m", "N/m^2", "N s/m", "N/m", "N/m^2", "N s/m", "N/m", "N/m^2", "N s/m", "m/s^2"};
 const double parameter_defaults[] = {0.47655599999999998, 2.293174, 2.620873, 2.8721049999999999, 3.7737620000000001, 1.6431210000000001, 5.6111789999999999, 6.3229680000000004, 3.7099660000000001, 7.9213979999999999, 22.200949000000001, 29.875969999999999, 0.00030800000000000001, 0.0059199999999999999, 0.045220000000000003, 0.048319000000000001, 0.057411999999999998, 0.0056090000000000003, 0.034402000000000002, 0.058771999999999998, 0.056781999999999999, 0.109014, 0.37238700000000002, 0.62865800000000005, 0.084500000000000006, 0.035313999999999998, 0.13900000000000001, 0.062609999999999999, 0.18049999999999999, 0.081301999999999999, 0.45250000000000001, 0.22625000000000001, 0.44650000000000001, 0.22325, 0.41799999999999998, 0.20899999999999999, 0.182, 0.090999999999999998, 0.26900000000000002, 0.13621, 0.32300000000000001, 0.13805700000000001, 0.46899999999999997, 0.16780300000000001, 0.45250000000000001, 0.18004000000000001, 0.44650000000000001, 0.18459600000000001, 0.36875000000000002, 0.073749999999999996, 0.39450000000000002, 0.0040000000000000001, 0.035000000000000003, 0.016, 0.65468099999999996, 0.88818900000000001, 2.654652, -0.0091559999999999992, 0.044942000000000003, -0.0059119999999999997, 0.491396, 1000000, 1000, 1000000, 1000, 1000000, 1000, 10000000, 1000, 10000000, 1000, 10000000, 1000, 10000000, 1000, 10000000, 1000, 0.0001, 50, 50, 10, 1000, 1000000, 100, 50, 0, 0, -9.8171800000000005};
-const char* const output_names[] = {"pop1_x", "pop1_y", "pop3_x", "pop3_y", "pop5_x", "pop5_y", "pop7_x", "pop7_y", "pop9_x", "pop9_y", "pop11_x", "pop11_y", "pop13_x", "pop13_y", "pop15_x", "pop15_y", "pop16_x", "pop16_y", "pop17_x", "pop17_y", "pop18_x", "pop18_y", "pop19_x", "pop19_y", "pop20_x", "pop20_y", "pop21_x", "pop21_y", "pop23_x", "pop23_y", "pop25_x", "pop25_y", "pop27_x", "pop27_y", "pop29_x", "pop29_y", "pop30_x", "pop30_y", "pop31_x", "pop31_y", "pop32_x", "pop32_y", "pop33_x", "pop33_y", "pop34_x", "pop34_y", "pop35_x", "pop35_y", "pop37_x", "pop37_y", "pop39_x", "pop39_y", "pop41_x", "pop41_y", "pop43_x", "pop43_y", "pop44_x", "pop44_y", "poao_x", "poao_y", "poco_x", "poco_y", "poeo_x", "poeo_y", "pogo_x", "pogo_y", "poio_x", "poio_y", "pojo_x", "pojo_y", "poko_x", "poko_y", "polo_x", "polo_y", "poro_x", "poro_y", "poewo_x", "poewo_y", "pogwo_x", "pogwo_y", "poijwo_x", "poijwo_y", "vop1_x", "vop1_y", "vop3_x", "vop3_y", "vop5_x", "vop5_y", "poCM_x", "poCM_y", "vocm_x", "vocm_y", "aocm_x", "aocm_y", "orientation", "ACA", "AEC", "AGE", "AIG", "mid_trunk_angle", "neck_angle", "ALJ", "ARL", "LTWM", "LTWMCM", "SHDIST", "r6x", "r6y", "rd6x", "rd6y", "stretch1", "velocity1", "rs1", "stretch2", "velocity2", "rs3", "stretch3", "velocity3", "rs5", "stretch4", "velocity4", "rs7", "stretch5", "velocity5", "rs9", "stretch6", "velocity6", "rs10", "stretch7", "velocity7", "rsy11", "stretch9", "velocity9", "rsy15", "stretch10", "velocity10", "rsz17", "stretch_mt", "rs16", "GRFy", "GRFz", "GRFres", "CoP", "ap29_x", "ap29_y", "aop29", "ap30_x", "ap30_y", "aop30", "ap31_x", "ap31_y", "aop31", "ap32_x", "ap32_y", "aop32", "ap33_x", "ap33_y", "aop33", "ap34_x", "ap34_y", "aop34", "KECM", "PECM", "PEsew", "PEsgw", "PEsijw", "PEsy11", "PEsy15", "PEs16", "PEsz17", "PEsjoint", "PEsT", "PEtot", "TENERGY", "LMOM_x", "LMOM_y", "AMOM_z"};
+const char* const output_names[] = {"pop1_x", "pop1_y", "pop3_x", "pop3_y", "pop5_x", "pop5_y", "pop7_x", "pop7_y", "pop9_x", "pop9_y", "pop11_x", "pop11_y", "pop13_x", "pop13_y", "pop15_x", "pop15_y", "pop16_x", "pop16_y", "pop17_x", "pop17_y", "pop18_x", "pop18_y", "pop19_x", "pop19_y", "pop20_x", "pop20_y", "pop21_x", "pop21_y", "pop23_x", "pop23_y", "pop25_x", "pop25_y", "pop27_x", "pop27_y", "pop29_x", "pop29_y", "pop30_x", "pop30_y", "pop31_x", "pop31_y", "pop32_x", "pop32_y", "pop33_x", "pop33_y", "pop34_x", "pop34_y", "pop35_x", "pop35_y", "pop37_x", "pop37_y", "pop39_x", "pop39_y", "pop41_x", "pop41_y", "pop43_x", "pop43_y", "pop44_x", "pop44_y", "poao_x", "poao_y", "poco_x", "poco_y", "poeo_x", "poeo_y", "pogo_x", "pogo_y", "poio_x", "poio_y", "pojo_x", "pojo_y", "poko_x", "poko_y", "polo_x", "polo_y", "poro_x", "poro_y", "poewo_x", "poewo_y", "pogwo_x", "pogwo_y", "poijwo_x", "poijwo_y", "vop1_x", "vop1_y", "vop3_x", "vop3_y", "vop5_x", "vop5_y", "poCM_x", "poCM_y", "vocm_x", "vocm_y", "aocm_x", "aocm_y", "orientation", "ACA", "AEC", "AGE", "AIG", "mid_trunk_angle", "neck_angle", "ALJ", "ARL", "LTWM", "LTWMCM", "SHDIST", "r6x", "r6y", "rd6x", "rd6y", "stretch1", "velocity1", "rs1", "stretch2", "velocity2", "rs3", "stretch3", "velocity3", "rs5", "stretch4", "velocity4", "rs7", "stretch5", "velocity5", "rs9", "stretch6", "velocity6", "rs10", "stretch7", "velocity7", "rsy11", "stretch8", "velocity8", "rsy13", "stretch9", "velocity9", "rsy15", "stretch10", "velocity10", "rsz17", "stretch_mt", "rs16", "GRFy", "GRFz", "GRFres", "CoP", "ap29_x", "ap29_y", "aop29", "ap30_x", "ap30_y", "aop30", "ap31_x", "ap31_y", "aop31", "ap32_x", "ap32_y", "aop32", "ap33_x", "ap33_y", "aop33", "ap34_x", "ap34_y", "aop34", "KECM", "PECM", "PEsew", "PEsgw", "PEsijw", "PEsy11", "PEsy13", "PEsy15", "PEs16", "PEsz17", "PEsjoint", "PEsT", "PEtot", "TENERGY", "LMOM_x", "LMOM_y", "AMOM_z"};
 const double q_initial[] = {0, 0, 1.4301999999999999, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
 const double u_initial[] = {0.6089, -3.6818, -0.5252, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
 
 const kanegen_model_abi model_abi = {
-    KANEGEN_MODEL_ABI_VERSION, "drop_jump_pin_knee", "models/drop_jump/pin_knee.toml", "21170cc4c03c3d48",
-    25, 25, 12, 88, 177,
+    KANEGEN_MODEL_ABI_VERSION, "drop_jump_pin_knee", "models/drop_jump/pin_knee.toml", "d131dd7f048f4901",
+    25, 25, 12, 88, 181,
     q_names, u_names, input_names, parameter_names, parameter_units, parameter_defaults, output_names,
     q_initial, u_initial, 1,
     mass_matrix_forcing, mass_matrix, kinematics, outputs,

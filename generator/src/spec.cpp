@@ -69,6 +69,7 @@ struct Merged {
   std::map<std::string, const toml::node*> top;         // scalar top-level keys
   std::vector<std::string> files;
   std::list<toml::table> roots;                         // every parsed file, alive to the end
+  std::vector<std::pair<std::string, const toml::node*>> fixed;  // [fix] entries, in order
 };
 
 // typed field access with "file:line:col: what" errors
@@ -234,14 +235,14 @@ void merge_table(const toml::table& root, const std::string& path, Merged& m, st
   }
 
   // top-level scalars: later files override earlier ones
-  static const std::set<std::string> kTop = {"name", "description", "newtonian", "gravity", "include", "remove"};
+  static const std::set<std::string> kTop = {"name", "description", "newtonian", "gravity", "include", "remove", "fix"};
   for (auto&& [k, v] : root) {
     std::string key(k.str());
     bool is_kind = std::find(kKinds.begin(), kKinds.end(), key) != kKinds.end();
     if (!is_kind && !kTop.count(key))
       throw ModelError(loc_of(v, path), fmt::format("unknown top-level key '{}' (element kinds are written "
                                                     "[[parameter]], [[body]], ...)", key));
-    if (!is_kind && key != "include" && key != "remove") m.top[key] = &v;
+    if (!is_kind && key != "include" && key != "remove" && key != "fix") m.top[key] = &v;
   }
 
   // elements: add, override (merge fields) or replace, by kind and name
@@ -271,7 +272,22 @@ void merge_table(const toml::table& root, const std::string& path, Merged& m, st
                                           ov ? "override" : "replace"));
         list.push_back(Element{kind, name, Element::of(t), l});
       } else if (ov) {
-        for (auto&& [k, v] : t) it->set(std::string(k.str()), &v);
+        for (auto&& [k, v] : t) {
+          std::string key(k.str());
+          if (key != "drop") it->set(key, &v);
+        }
+        // drop = ["key", ...]: fields of the included element that no longer apply
+        if (const toml::node* d = t.get("drop")) {
+          if (!d->is_array()) throw ModelError(loc_of(*d, path), "'drop' must be a list of keys");
+          for (const toml::node& k : *d->as_array()) {
+            if (!k.is_string()) throw ModelError(loc_of(k, path), "'drop' must be a list of keys");
+            std::string key(*k.as_string());
+            auto f = std::find_if(it->fields.begin(), it->fields.end(), [&](const auto& x) { return x.first == key; });
+            if (f == it->fields.end())
+              throw ModelError(loc_of(k, path), fmt::format("drop: {} '{}' has no key '{}'", kind, name, key));
+            it->fields.erase(f);
+          }
+        }
       } else if (rp) {
         it->fields = Element::of(t);
         it->loc = l;
@@ -279,6 +295,21 @@ void merge_table(const toml::table& root, const std::string& path, Merged& m, st
         throw ModelError(l, fmt::format("duplicate {} name '{}' (first defined at {}); write override = true or "
                                         "replace = true to change an included element",
                                         kind, name, it->loc.str()));
+      }
+    }
+  }
+
+  // frozen coordinates
+  if (const toml::node* fx = root.get("fix")) {
+    if (!fx->is_table()) throw ModelError(loc_of(*fx, path), "'fix' must be a table: [fix] coordinate = value");
+    for (auto&& [k, v] : *fx->as_table()) {
+      if (!v.is_number()) throw ModelError(loc_of(v, path), fmt::format("fix: '{}' must be a number", std::string(k.str())));
+      std::string name(k.str());
+      auto it = std::find_if(m.fixed.begin(), m.fixed.end(), [&](const auto& e) { return e.first == name; });
+      if (it != m.fixed.end()) {
+        it->second = &v;
+      } else {
+        m.fixed.emplace_back(name, &v);
       }
     }
   }
@@ -412,6 +443,10 @@ ModelSpec build_spec(Merged& m, const std::string& path) {
     c.loc = e.loc;
     s.coordinates.push_back(c);
   }
+  for (const auto& [name, node] : m.fixed) {
+    double v = node->is_integer() ? static_cast<double>(node->as_integer()->get()) : node->as_floating_point()->get();
+    s.fixed.push_back({name, v, loc_of(*node, path)});
+  }
   for (const Element& e : m.by_kind["input"]) {
     Fields f(e);
     f.only({"unit"});
@@ -465,6 +500,19 @@ ModelSpec build_spec(Merged& m, const std::string& path) {
     j.name = e.name;
     j.loc = e.loc;
     j.type = joint_type(f, e.name);
+    // keys that belong to other joint types are errors (an override drops them with drop = [...])
+    static const std::map<JointType, std::set<std::string>> own = {
+        {JointType::pin, {"axis", "coordinate", "angle"}},
+        {JointType::slider, {"axis", "coordinate", "distance"}},
+        {JointType::planar, {"axis", "coordinates"}},
+        {JointType::weld, {}},
+        {JointType::compliant, {"axis", "coordinate", "angle", "translation", "translation_axis", "spring"}},
+        {JointType::spherical, {"coordinates", "sequence"}}};
+    for (const char* k : {"axis", "coordinate", "angle", "distance", "coordinates", "sequence", "translation",
+                          "translation_axis", "spring"})
+      if (f.has(k) && !own.at(j.type).count(k))
+        throw ModelError(f.loc(k), fmt::format("joint '{}': '{}' does not apply to a {} joint{}", e.name, k,
+                                               f.str("type"), f.boolean("override") ? " (drop it: drop = [...])" : ""));
     j.parent = f.str("parent", "", true);
     j.child = f.str("child", "", true);
     j.location = location(f);

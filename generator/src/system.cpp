@@ -1,6 +1,7 @@
 // ModelSpec -> System: resolve every name, parse every expression, check the kinematic tree.
 #include "kanegen/gen/system.h"
 
+#include <algorithm>
 #include <functional>
 #include <regex>
 #include <set>
@@ -143,9 +144,25 @@ class Builder {
       sys_.p_units.push_back(p.unit);
       sys_.p_defaults.push_back(p.value);
     }
-    if (spec_.coordinates.empty())
-      throw ModelError(SourceLoc{spec_.file, 1, 1}, "the model has no [[coordinate]]: nothing can move");
+    std::map<std::string, const FixedCoordinateSpec*> fixed;
+    for (const auto& f : spec_.fixed) {
+      auto c = std::find_if(spec_.coordinates.begin(), spec_.coordinates.end(),
+                            [&](const CoordinateSpec& x) { return x.name == f.name; });
+      if (c == spec_.coordinates.end())
+        throw ModelError(f.loc, fmt::format("fix: there is no coordinate named '{}'", f.name));
+      fixed[f.name] = &f;
+    }
+    if (spec_.coordinates.size() == fixed.size())
+      throw ModelError(SourceLoc{spec_.file, 1, 1}, "the model has no free [[coordinate]]: nothing can move");
     for (const auto& c : spec_.coordinates) {
+      if (auto f = fixed.find(c.name); f != fixed.end()) {
+        // a frozen coordinate is a constant, its speed and acceleration are zero
+        declare_symbol(c.name, c.loc, "coordinate", Dep(0), f->second->value);
+        declare_symbol(c.speed, c.loc, "speed", Dep(0), 0);
+        declare_symbol(c.speed + "_dot", c.loc, "acceleration", Dep(0), 0);
+        fixed_value_[c.name] = f->second->value;
+        continue;
+      }
       symbol q(c.name), u(c.speed), ud(c.speed + "_dot");
       declare_symbol(c.name, c.loc, "coordinate", kQ, q);
       declare_symbol(c.speed, c.loc, "speed", kU, u);
@@ -165,9 +182,9 @@ class Builder {
       sys_.r.push_back(s);
       sys_.r_names.push_back(r.name);
     }
-    for (size_t i = 0; i < spec_.coordinates.size(); ++i) {
-      const auto& c = spec_.coordinates[i];
-      sys_.qdot.push_back(c.qdot.empty() ? ex(sys_.u[i])
+    for (const auto& c : spec_.coordinates) {
+      if (fixed.count(c.name)) continue;
+      sys_.qdot.push_back(c.qdot.empty() ? ex(sys_.u[q_index_[c.name]])
                                          : parse(c.qdot, kKinematic, fmt::format("qdot of coordinate '{}'", c.name)));
     }
     if (spec_.gravity) {
@@ -238,6 +255,7 @@ class Builder {
   }
 
   ex coordinate(const std::string& name, const SourceLoc& loc, const std::string& what) {
+    if (auto f = fixed_value_.find(name); f != fixed_value_.end()) return f->second;
     auto it = q_index_.find(name);
     if (it == q_index_.end()) throw ModelError(loc, fmt::format("{}: '{}' is not a coordinate", what, name));
     return sys_.q[it->second];
@@ -490,7 +508,7 @@ class Builder {
       bool used = false;
       for (const auto& e : all) used = used || e.has(sys_.q[i]);
       if (!used)
-        throw ModelError(spec_.coordinates[i].loc,
+        throw ModelError(scalar_loc_[sys_.q_names[i]],
                          fmt::format("coordinate '{}' is not used by any joint, frame or point", sys_.q_names[i]));
     }
   }
@@ -503,6 +521,7 @@ class Builder {
   std::map<std::string, SourceLoc> scalar_loc_, place_loc_;
   std::map<std::string, int> q_index_, body_spec_, frame_spec_, point_spec_, joint_of_child_;
   std::map<std::string, int> frame_index_, point_index_, body_index_;
+  std::map<std::string, double> fixed_value_;
   std::set<std::string> visiting_;
   size_t names_declared_ = 0;
 };

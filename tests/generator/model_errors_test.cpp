@@ -3,6 +3,8 @@
 
 #include <filesystem>
 #include <fstream>
+
+#include <unistd.h>
 #include <string>
 
 #include "kanegen/gen/pipeline.h"
@@ -156,7 +158,7 @@ TEST(ModelErrors, KinematicEquationNotLinearInSpeeds) {
 
 TEST(ModelErrors, WriteLeavesNoPartialOutput) {
   namespace fs = std::filesystem;
-  fs::path dir = fs::temp_directory_path() / "kanegen_no_partial";
+  fs::path dir = fs::temp_directory_path() / ("kanegen_no_partial_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::path model = dir / "m.toml";
   fs::create_directories(dir);

@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include <unistd.h>
+
 #include "kanegen/gen/pipeline.h"
 #include "numeric_eval.h"
 
@@ -76,7 +78,10 @@ spring = ["-k*dx", "-k*dy"]
 class Overlay : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / "kanegen_overlay_test";
+    // one folder per test: ctest runs the tests of this fixture in parallel processes
+    dir_ = fs::temp_directory_path() /
+           ("kanegen_overlay_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
+            std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_ / "variants");
     std::ofstream(dir_ / "base.toml") << kBase;
@@ -96,6 +101,7 @@ name = "pin"
 name = "elbow"
 override = true
 type = "pin"
+drop = ["translation", "spring"]
 [remove]
 coordinate = ["dx", "dy"]
 )");
@@ -124,6 +130,46 @@ coordinate = ["dx", "dy"]
   EXPECT_NEAR(c.M[0 * 4 + 0], n.M[0], 1e-14);
   EXPECT_NEAR(c.M[0 * 4 + 1], n.M[1], 1e-14);
   EXPECT_NEAR(c.M[1 * 4 + 1], n.M[3], 1e-14);
+}
+
+TEST_F(Overlay, FixFreezesCoordinates) {
+  // the one-line way: freeze the translation; the spring joins coincident points and does no work
+  std::string v = write("variants/fixed.toml", "include = [\"../base.toml\"]\n[fix]\ndx = 0.0\ndy = 0\n");
+  GeneratedModel g = generate_model(v);
+  ASSERT_EQ(g.system.q_names, (std::vector<std::string>{"q1", "q2"}));
+  ASSERT_EQ(g.system.u_names, (std::vector<std::string>{"u1", "u2"}));
+  std::vector<double> q = {0.3, -0.7}, u = {1.1, -0.4}, p = {1.0, 0.8, 1.0, 0.7, 9.81, 1e4};
+  auto n = testing::evaluate(g.system, g.equations, 0, q, u, {0, 0}, {}, p);
+  const double m1 = 1, m2 = 0.8, l1 = 1, l2 = 0.7, gr = 9.81;
+  EXPECT_NEAR(n.M[1], m2 * l1 * l2 * std::cos(q[0] - q[1]), 1e-14);
+  EXPECT_NEAR(n.F[0], -m2 * l1 * l2 * std::sin(q[0] - q[1]) * u[1] * u[1] - (m1 + m2) * gr * l1 * std::sin(q[0]), 1e-13);
+  // a frozen coordinate at a non-zero value moves the elbow point: bob 2 hangs 0.1 lower
+  std::string w = write("variants/offset.toml", "include = [\"../base.toml\"]\n[fix]\ndx = 0.0\ndy = -0.1\n");
+  GeneratedModel h = generate_model(w);
+  auto k = testing::evaluate(h.system, h.equations, 0, {0, 0}, {0, 0}, {0, 0}, {}, p);
+  EXPECT_NEAR(k.F[0], 0.0, 1e-12);          // hanging straight down: no gravity torque
+  EXPECT_NEAR(k.F[1], 0.0, 1e-12);
+  EXPECT_NEAR(k.M[0], 1.0 * 1.0 + 0.8 * 1.1 * 1.1, 1e-14);  // bob 2 at 1.1 from the pivot
+  EXPECT_THROW(generate_model(write("bad_fix.toml", "include = \"base.toml\"\n[fix]\nqq = 0\n")), ModelError);
+}
+
+TEST_F(Overlay, OverrideMustDropKeysThatNoLongerApply) {
+  std::string v = write("variants/stale.toml", R"(include = ["../base.toml"]
+[[joint]]
+name = "elbow"
+override = true
+type = "pin"
+[remove]
+coordinate = ["dx", "dy"]
+)");
+  try {
+    generate_model(v);
+    FAIL();
+  } catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("joint 'elbow': 'translation' does not apply to a pin joint (drop it"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST_F(Overlay, ParameterOverrideAndReplace) {

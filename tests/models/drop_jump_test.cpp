@@ -186,11 +186,50 @@ TEST(DropJump, PinVariantsDropTheTranslationCoordinates) {
   EXPECT_LT(knee.m.q_index("q15"), 0);
   EXPECT_LT(knee.m.q_index("q16"), 0);
   EXPECT_GE(knee.m.q_index("q13"), 0);
-  EXPECT_LT(pin.m.output_index("stretch7"), 0);
-  EXPECT_LT(knee.m.output_index("stretch8"), 0);
+  // the frozen joints' stretches read zero
+  EXPECT_GE(pin.m.output_index("stretch7"), 0);
+  EXPECT_GE(knee.m.output_index("stretch8"), 0);
   EXPECT_GE(knee.m.output_index("stretch7"), 0);
   EXPECT_EQ(pin.m.nr(), c.m.nr());
   EXPECT_EQ(pin.m.np(), c.m.np());
+}
+
+// a pin variant is the compliant model with the frozen coordinates at 0: its M and F are the
+// compliant model's rows and columns of the free speeds at zero translation (random states)
+void check_variant_is_restriction(const kanegen_model_abi* variant_abi, const char* label) {
+  Fixture c(kanegen_model_drop_jump_compliant()), v(variant_abi);
+  std::mt19937 rng(21);
+  std::uniform_real_distribution<double> U(-0.6, 0.6);
+  double worst_M = 0, worst_F = 0;
+  for (int trial = 0; trial < 5; ++trial) {
+    std::vector<double> qv(v.m.nq()), uv(v.m.nu()), rv(v.m.nr());
+    for (auto& x : qv) x = U(rng);
+    for (auto& x : uv) x = U(rng);
+    for (auto& x : rv) x = 100 * U(rng);
+    // the same state in the compliant model: frozen coordinates and speeds 0
+    std::vector<double> qc(c.m.nq(), 0.0), uc(c.m.nu(), 0.0);
+    std::vector<int> map(v.m.nu());
+    for (int i = 0; i < v.m.nq(); ++i) qc[c.m.q_index(v.m.q_names()[i])] = qv[i];
+    for (int i = 0; i < v.m.nu(); ++i) uc[map[i] = c.m.u_index(v.m.u_names()[i])] = uv[i];
+    c.r = rv;
+    v.r = rv;
+    ASSERT_TRUE(forward_dynamics(c.m, c.d, 0, qc.data(), uc.data(), c.r.data(), c.p.data()));
+    ASSERT_TRUE(forward_dynamics(v.m, v.d, 0, qv.data(), uv.data(), v.r.data(), v.p.data()));
+    double sM = c.d.M.cwiseAbs().maxCoeff(), sF = c.d.F.cwiseAbs().maxCoeff();
+    for (int i = 0; i < v.m.nu(); ++i) {
+      worst_F = std::max(worst_F, std::fabs(v.d.F[i] - c.d.F[map[i]]) / sF);
+      for (int j = 0; j < v.m.nu(); ++j)
+        worst_M = std::max(worst_M, std::fabs(v.d.M(i, j) - c.d.M(map[i], map[j])) / sM);
+    }
+  }
+  std::printf("%s vs compliant restricted: worst relative difference M %.2e, F %.2e\n", label, worst_M, worst_F);
+  EXPECT_LE(worst_M, 1e-12);
+  EXPECT_LE(worst_F, 1e-12);
+}
+
+TEST(DropJump, PinVariantsAreTheCompliantModelWithTranslationsFrozen) {
+  check_variant_is_restriction(kanegen_model_drop_jump_pin(), "pin");
+  check_variant_is_restriction(kanegen_model_drop_jump_pin_knee(), "pin_knee");
 }
 
 // flight from a landing-like posture, gravity on, torques, ground forces and damping zero:

@@ -149,6 +149,13 @@ struct OutputSpec {
   SourceLoc loc;
 };
 
+// a coordinate frozen at a value: it leaves q (and its speed leaves u); every expression sees the value
+struct FixedCoordinateSpec {
+  std::string name;
+  double value = 0;
+  SourceLoc loc;
+};
+
 struct ModelSpec {
   std::string name, description;
   std::string newtonian = "N";
@@ -159,6 +166,7 @@ struct ModelSpec {
   std::vector<ParameterSpec> parameters;
   std::vector<ConstantSpec> constants;
   std::vector<CoordinateSpec> coordinates;
+  std::vector<FixedCoordinateSpec> fixed;  // [fix] name = value (later files override)
   std::vector<InputSpec> inputs;
   std::vector<FrameSpec> frames;
   std::vector<BodySpec> bodies;
