@@ -18,5 +18,8 @@ set_target_properties(kanegen_runtime PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # spectral analysis of accelerations (thesis chapter 4)
 add_subdirectory(signal)
 
+# biomechanical subroutines: torque generators, activation, passive torques, ground contact
+add_subdirectory(biomech)
+
 install(TARGETS kanegen_runtime EXPORT kanegenTargets)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

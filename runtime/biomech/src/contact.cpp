@@ -1,0 +1,58 @@
+// kanegen biomech: foot-ground contact (thesis §5.4.4, eqs 5.3-5.4)
+#include "kanegen/biomech/contact.h"
+
+#include <cmath>
+
+namespace kanegen::biomech {
+
+namespace {
+double nonlinear(NonlinearTerm t, double x) {
+  switch (t) {
+    case NonlinearTerm::x_abs_x: return x * std::fabs(x);
+    case NonlinearTerm::x_squared: return x * x;
+    case NonlinearTerm::x_cubed: return x * x * x;
+  }
+  return 0.0;
+}
+}  // namespace
+
+ContactForce ground_contact_mcerlain_naylor2017(const ContactVertical& v, const ContactHorizontal& h,
+                                                const ContactOptions& opt, const PointState& s,
+                                                const ContactAnchor& anchor) noexcept {
+  ContactForce f;
+  // no force while the point is at or above the ground (§5.4.4)
+  if (s.z >= 0) return f;
+  // vertical force, eq 5.3
+  const double z = s.z;
+  double damp = opt.damping == DampingSign::text ? -v.c * s.zdot * std::fabs(z) : v.c * s.zdot * std::fabs(z);
+  double rz = -(v.k1 * z + v.k2 * nonlinear(opt.nonlinear, z)) + damp;
+  if (opt.clamp_vertical_nonnegative && rz < 0) rz = 0;
+  f.fz = rz;
+  // horizontal force, eq 5.4: spring about the touchdown anchor, scaled by R_z
+  if (anchor.touched) {
+    const double y = s.y - anchor.y0;
+    const double hd = opt.damping == DampingSign::text ? -h.c * s.ydot * std::fabs(y) : h.c * s.ydot * y;
+    f.fy = (-(h.k1 * y + h.k2 * nonlinear(opt.nonlinear, y)) + hd) * rz;
+  }
+  return f;
+}
+
+void update_contact_anchor(ContactAnchor& anchor, const PointState& previous, const PointState& current,
+                           bool reanchor) noexcept {
+  // leaving the ground releases the anchor only when re-anchoring is asked for
+  if (current.z >= 0) {
+    if (reanchor) anchor.touched = false;
+    return;
+  }
+  if (anchor.touched) return;
+  // first accepted state below ground: anchor where the path crossed z = 0
+  double y0 = current.y;
+  if (previous.z >= 0 && previous.z != current.z) {
+    const double w = previous.z / (previous.z - current.z);
+    y0 = previous.y + w * (current.y - previous.y);
+  }
+  anchor.touched = true;
+  anchor.y0 = y0;
+}
+
+}  // namespace kanegen::biomech
