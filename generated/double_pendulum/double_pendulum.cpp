@@ -8,7 +8,7 @@
 //   r (0):
 //   p (5): m1 m2 l1 l2 g
 //   y (7): bob1_x bob1_y bob2_x bob2_y kinetic_energy gravity_energy energy
-// source hash: 844f651bc312f804
+// source hash: 1ecd1d88958b0f30
 
 #include <cmath>
 
@@ -85,6 +85,23 @@ void kinematics(double t, const double* kg_q, const double* kg_u, const double* 
   kg_qdot[1] = u2;
 }
 
+// solve M x = b in place (x (nu) holds b), unrolled Cholesky; 1 when M is not positive definite
+int solve_mass_matrix(const double* kg_M, double* kg_x) {
+  // 2 x 2, 1 of 1 entries below the diagonal non-zero after fill-in
+  const double d0 = kg_M[0];
+  if (!(d0 > 0.0)) return 1;
+  const double v0 = 1.0/std::sqrt(d0);
+  const double l1_0 = (kg_M[2])*v0;
+  const double d1 = kg_M[3] - l1_0*l1_0;
+  if (!(d1 > 0.0)) return 1;
+  const double v1 = 1.0/std::sqrt(d1);
+  const double y0 = (kg_x[0])*v0;
+  const double y1 = (kg_x[1] - l1_0*y0)*v1;
+  kg_x[1] = (y1)*v1;
+  kg_x[0] = (y0 - l1_0*kg_x[1])*v0;
+  return 0;
+}
+
 // y (ny)
 void outputs(double t, const double* kg_q, const double* kg_u, const double* kg_udot, const double* kg_r,
              const double* kg_p, double* kg_y) {
@@ -132,11 +149,11 @@ const double q_initial[] = {0.5, -0.29999999999999999};
 const double u_initial[] = {0, 0};
 
 const kanegen_model_abi model_abi = {
-    KANEGEN_MODEL_ABI_VERSION, "double_pendulum", "models/double_pendulum/double_pendulum.toml", "844f651bc312f804",
+    KANEGEN_MODEL_ABI_VERSION, "double_pendulum", "models/double_pendulum/double_pendulum.toml", "1ecd1d88958b0f30",
     2, 2, 0, 5, 7,
     q_names, u_names, input_names, parameter_names, parameter_units, parameter_defaults, output_names,
     q_initial, u_initial, 0,
-    mass_matrix_forcing, mass_matrix, kinematics, outputs,
+    mass_matrix_forcing, mass_matrix, kinematics, outputs, solve_mass_matrix,
 };
 
 }  // namespace

@@ -8,7 +8,7 @@
 //   r (12): ry1 rz1 ry3 rz3 ry5 rz5 rmtptq ranktq rknetq rhiptq rshotq relbtq
 //   p (88): ma mc me mg mi mj mk ml mr mew mgw mijw ia ic ie ig ii ij ik il ir iew igw iijw la lao lc1 lco1 lc2 lco2 le leo lg lgo li lio lj ljo lk lko ll llo lr lro lew lewo lgw lgwo lacc2 lacc3 lacc4 lacc5 lacc6 lacc1 lijwopercent thetarfoot AKJ shdist3 shdist2 shdist1 shdist0 ks6 kd6 ks7 kd7 ks8 kd8 ks9 kd9 ks11 kd11 ks13 kd13 ks15 kd15 ks16 kd16 epsr ksy1 ksy2 kdy1 ks1 ks17 kd1 ks2 ks3 kd2 g
 //   y (181): pop1_x pop1_y pop3_x pop3_y pop5_x pop5_y pop7_x pop7_y pop9_x pop9_y pop11_x pop11_y pop13_x pop13_y pop15_x pop15_y pop16_x pop16_y pop17_x pop17_y pop18_x pop18_y pop19_x pop19_y pop20_x pop20_y pop21_x pop21_y pop23_x pop23_y pop25_x pop25_y pop27_x pop27_y pop29_x pop29_y pop30_x pop30_y pop31_x pop31_y pop32_x pop32_y pop33_x pop33_y pop34_x pop34_y pop35_x pop35_y pop37_x pop37_y pop39_x pop39_y pop41_x pop41_y pop43_x pop43_y pop44_x pop44_y poao_x poao_y poco_x poco_y poeo_x poeo_y pogo_x pogo_y poio_x poio_y pojo_x pojo_y poko_x poko_y polo_x polo_y poro_x poro_y poewo_x poewo_y pogwo_x pogwo_y poijwo_x poijwo_y vop1_x vop1_y vop3_x vop3_y vop5_x vop5_y poCM_x poCM_y vocm_x vocm_y aocm_x aocm_y orientation ACA AEC AGE AIG mid_trunk_angle neck_angle ALJ ARL LTWM LTWMCM SHDIST r6x r6y rd6x rd6y stretch1 velocity1 rs1 stretch2 velocity2 rs3 stretch3 velocity3 rs5 stretch4 velocity4 rs7 stretch5 velocity5 rs9 stretch6 velocity6 rs10 stretch7 velocity7 rsy11 stretch8 velocity8 rsy13 stretch9 velocity9 rsy15 stretch10 velocity10 rsz17 stretch_mt rs16 GRFy GRFz GRFres CoP ap29_x ap29_y aop29 ap30_x ap30_y aop30 ap31_x ap31_y aop31 ap32_x ap32_y aop32 ap33_x ap33_y aop33 ap34_x ap34_y aop34 KECM PECM PEsew PEsgw PEsijw PEsy11 PEsy13 PEsy15 PEs16 PEsz17 PEsjoint PEsT PEtot TENERGY LMOM_x LMOM_y AMOM_z
-// source hash: 816c888c45a8196e
+// source hash: c15633897eed85d2
 
 #include <cmath>
 
@@ -1640,6 +1640,254 @@ void kinematics(double t, const double* kg_q, const double* kg_u, const double* 
   kg_qdot[17] = u27;
 }
 
+// solve M x = b in place (x (nu) holds b), unrolled Cholesky; 1 when M is not positive definite
+int solve_mass_matrix(const double* kg_M, double* kg_x) {
+  // 18 x 18, 152 of 153 entries below the diagonal non-zero after fill-in
+  const double d0 = kg_M[0];
+  if (!(d0 > 0.0)) return 1;
+  const double v0 = 1.0/std::sqrt(d0);
+  const double l2_0 = (kg_M[36])*v0;
+  const double l3_0 = (kg_M[54])*v0;
+  const double l4_0 = (kg_M[72])*v0;
+  const double l5_0 = (kg_M[90])*v0;
+  const double l6_0 = (kg_M[108])*v0;
+  const double l7_0 = (kg_M[126])*v0;
+  const double l8_0 = (kg_M[144])*v0;
+  const double l9_0 = (kg_M[162])*v0;
+  const double l10_0 = (kg_M[180])*v0;
+  const double l11_0 = (kg_M[198])*v0;
+  const double l12_0 = (kg_M[216])*v0;
+  const double l13_0 = (kg_M[234])*v0;
+  const double l14_0 = (kg_M[252])*v0;
+  const double l15_0 = (kg_M[270])*v0;
+  const double l16_0 = (kg_M[288])*v0;
+  const double l17_0 = (kg_M[306])*v0;
+  const double d1 = kg_M[19];
+  if (!(d1 > 0.0)) return 1;
+  const double v1 = 1.0/std::sqrt(d1);
+  const double l2_1 = (kg_M[37])*v1;
+  const double l3_1 = (kg_M[55])*v1;
+  const double l4_1 = (kg_M[73])*v1;
+  const double l5_1 = (kg_M[91])*v1;
+  const double l6_1 = (kg_M[109])*v1;
+  const double l7_1 = (kg_M[127])*v1;
+  const double l8_1 = (kg_M[145])*v1;
+  const double l9_1 = (kg_M[163])*v1;
+  const double l10_1 = (kg_M[181])*v1;
+  const double l11_1 = (kg_M[199])*v1;
+  const double l12_1 = (kg_M[217])*v1;
+  const double l13_1 = (kg_M[235])*v1;
+  const double l14_1 = (kg_M[253])*v1;
+  const double l15_1 = (kg_M[271])*v1;
+  const double l16_1 = (kg_M[289])*v1;
+  const double l17_1 = (kg_M[307])*v1;
+  const double d2 = kg_M[38] - (l2_0*l2_0 + l2_1*l2_1);
+  if (!(d2 > 0.0)) return 1;
+  const double v2 = 1.0/std::sqrt(d2);
+  const double l3_2 = (kg_M[56] - (l3_0*l2_0 + l3_1*l2_1))*v2;
+  const double l4_2 = (kg_M[74] - (l4_0*l2_0 + l4_1*l2_1))*v2;
+  const double l5_2 = (kg_M[92] - (l5_0*l2_0 + l5_1*l2_1))*v2;
+  const double l6_2 = (kg_M[110] - (l6_0*l2_0 + l6_1*l2_1))*v2;
+  const double l7_2 = (kg_M[128] - (l7_0*l2_0 + l7_1*l2_1))*v2;
+  const double l8_2 = (kg_M[146] - (l8_0*l2_0 + l8_1*l2_1))*v2;
+  const double l9_2 = (kg_M[164] - (l9_0*l2_0 + l9_1*l2_1))*v2;
+  const double l10_2 = (kg_M[182] - (l10_0*l2_0 + l10_1*l2_1))*v2;
+  const double l11_2 = (kg_M[200] - (l11_0*l2_0 + l11_1*l2_1))*v2;
+  const double l12_2 = (kg_M[218] - (l12_0*l2_0 + l12_1*l2_1))*v2;
+  const double l13_2 = (kg_M[236] - (l13_0*l2_0 + l13_1*l2_1))*v2;
+  const double l14_2 = (kg_M[254] - (l14_0*l2_0 + l14_1*l2_1))*v2;
+  const double l15_2 = (kg_M[272] - (l15_0*l2_0 + l15_1*l2_1))*v2;
+  const double l16_2 = (kg_M[290] - (l16_0*l2_0 + l16_1*l2_1))*v2;
+  const double l17_2 = (kg_M[308] - (l17_0*l2_0 + l17_1*l2_1))*v2;
+  const double d3 = kg_M[57] - (l3_0*l3_0 + (l3_1*l3_1 + l3_2*l3_2));
+  if (!(d3 > 0.0)) return 1;
+  const double v3 = 1.0/std::sqrt(d3);
+  const double l4_3 = (0.0 - (l4_0*l3_0 + (l4_1*l3_1 + l4_2*l3_2)))*v3;
+  const double l5_3 = (0.0 - (l5_0*l3_0 + (l5_1*l3_1 + l5_2*l3_2)))*v3;
+  const double l6_3 = (kg_M[111] - (l6_0*l3_0 + (l6_1*l3_1 + l6_2*l3_2)))*v3;
+  const double l7_3 = (kg_M[129] - (l7_0*l3_0 + (l7_1*l3_1 + l7_2*l3_2)))*v3;
+  const double l8_3 = (0.0 - (l8_0*l3_0 + (l8_1*l3_1 + l8_2*l3_2)))*v3;
+  const double l9_3 = (0.0 - (l9_0*l3_0 + (l9_1*l3_1 + l9_2*l3_2)))*v3;
+  const double l10_3 = (0.0 - (l10_0*l3_0 + (l10_1*l3_1 + l10_2*l3_2)))*v3;
+  const double l11_3 = (0.0 - (l11_0*l3_0 + (l11_1*l3_1 + l11_2*l3_2)))*v3;
+  const double l12_3 = (kg_M[219] - (l12_0*l3_0 + (l12_1*l3_1 + l12_2*l3_2)))*v3;
+  const double l13_3 = (kg_M[237] - (l13_0*l3_0 + (l13_1*l3_1 + l13_2*l3_2)))*v3;
+  const double l14_3 = (kg_M[255] - (l14_0*l3_0 + (l14_1*l3_1 + l14_2*l3_2)))*v3;
+  const double l15_3 = (kg_M[273] - (l15_0*l3_0 + (l15_1*l3_1 + l15_2*l3_2)))*v3;
+  const double l16_3 = (0.0 - (l16_0*l3_0 + (l16_1*l3_1 + l16_2*l3_2)))*v3;
+  const double l17_3 = (0.0 - (l17_0*l3_0 + (l17_1*l3_1 + l17_2*l3_2)))*v3;
+  const double d4 = kg_M[76] - ((l4_0*l4_0 + l4_1*l4_1) + (l4_2*l4_2 + l4_3*l4_3));
+  if (!(d4 > 0.0)) return 1;
+  const double v4 = 1.0/std::sqrt(d4);
+  const double l5_4 = (0.0 - ((l5_0*l4_0 + l5_1*l4_1) + (l5_2*l4_2 + l5_3*l4_3)))*v4;
+  const double l6_4 = (0.0 - ((l6_0*l4_0 + l6_1*l4_1) + (l6_2*l4_2 + l6_3*l4_3)))*v4;
+  const double l7_4 = (0.0 - ((l7_0*l4_0 + l7_1*l4_1) + (l7_2*l4_2 + l7_3*l4_3)))*v4;
+  const double l8_4 = (kg_M[148] - ((l8_0*l4_0 + l8_1*l4_1) + (l8_2*l4_2 + l8_3*l4_3)))*v4;
+  const double l9_4 = (kg_M[166] - ((l9_0*l4_0 + l9_1*l4_1) + (l9_2*l4_2 + l9_3*l4_3)))*v4;
+  const double l10_4 = (0.0 - ((l10_0*l4_0 + l10_1*l4_1) + (l10_2*l4_2 + l10_3*l4_3)))*v4;
+  const double l11_4 = (0.0 - ((l11_0*l4_0 + l11_1*l4_1) + (l11_2*l4_2 + l11_3*l4_3)))*v4;
+  const double l12_4 = (kg_M[220] - ((l12_0*l4_0 + l12_1*l4_1) + (l12_2*l4_2 + l12_3*l4_3)))*v4;
+  const double l13_4 = (kg_M[238] - ((l13_0*l4_0 + l13_1*l4_1) + (l13_2*l4_2 + l13_3*l4_3)))*v4;
+  const double l14_4 = (kg_M[256] - ((l14_0*l4_0 + l14_1*l4_1) + (l14_2*l4_2 + l14_3*l4_3)))*v4;
+  const double l15_4 = (kg_M[274] - ((l15_0*l4_0 + l15_1*l4_1) + (l15_2*l4_2 + l15_3*l4_3)))*v4;
+  const double l16_4 = (0.0 - ((l16_0*l4_0 + l16_1*l4_1) + (l16_2*l4_2 + l16_3*l4_3)))*v4;
+  const double l17_4 = (0.0 - ((l17_0*l4_0 + l17_1*l4_1) + (l17_2*l4_2 + l17_3*l4_3)))*v4;
+  const double d5 = kg_M[95] - ((l5_0*l5_0 + l5_1*l5_1) + (l5_2*l5_2 + (l5_3*l5_3 + l5_4*l5_4)));
+  if (!(d5 > 0.0)) return 1;
+  const double v5 = 1.0/std::sqrt(d5);
+  const double l6_5 = (0.0 - ((l6_0*l5_0 + l6_1*l5_1) + (l6_2*l5_2 + (l6_3*l5_3 + l6_4*l5_4))))*v5;
+  const double l7_5 = (0.0 - ((l7_0*l5_0 + l7_1*l5_1) + (l7_2*l5_2 + (l7_3*l5_3 + l7_4*l5_4))))*v5;
+  const double l8_5 = (0.0 - ((l8_0*l5_0 + l8_1*l5_1) + (l8_2*l5_2 + (l8_3*l5_3 + l8_4*l5_4))))*v5;
+  const double l9_5 = (0.0 - ((l9_0*l5_0 + l9_1*l5_1) + (l9_2*l5_2 + (l9_3*l5_3 + l9_4*l5_4))))*v5;
+  const double l10_5 = (kg_M[185] - ((l10_0*l5_0 + l10_1*l5_1) + (l10_2*l5_2 + (l10_3*l5_3 + l10_4*l5_4))))*v5;
+  const double l11_5 = (kg_M[203] - ((l11_0*l5_0 + l11_1*l5_1) + (l11_2*l5_2 + (l11_3*l5_3 + l11_4*l5_4))))*v5;
+  const double l12_5 = (kg_M[221] - ((l12_0*l5_0 + l12_1*l5_1) + (l12_2*l5_2 + (l12_3*l5_3 + l12_4*l5_4))))*v5;
+  const double l13_5 = (kg_M[239] - ((l13_0*l5_0 + l13_1*l5_1) + (l13_2*l5_2 + (l13_3*l5_3 + l13_4*l5_4))))*v5;
+  const double l14_5 = (kg_M[257] - ((l14_0*l5_0 + l14_1*l5_1) + (l14_2*l5_2 + (l14_3*l5_3 + l14_4*l5_4))))*v5;
+  const double l15_5 = (kg_M[275] - ((l15_0*l5_0 + l15_1*l5_1) + (l15_2*l5_2 + (l15_3*l5_3 + l15_4*l5_4))))*v5;
+  const double l16_5 = (0.0 - ((l16_0*l5_0 + l16_1*l5_1) + (l16_2*l5_2 + (l16_3*l5_3 + l16_4*l5_4))))*v5;
+  const double l17_5 = (0.0 - ((l17_0*l5_0 + l17_1*l5_1) + (l17_2*l5_2 + (l17_3*l5_3 + l17_4*l5_4))))*v5;
+  const double d6 = kg_M[114] - ((l6_0*l6_0 + (l6_1*l6_1 + l6_2*l6_2)) + (l6_3*l6_3 + (l6_4*l6_4 + l6_5*l6_5)));
+  if (!(d6 > 0.0)) return 1;
+  const double v6 = 1.0/std::sqrt(d6);
+  const double l7_6 = (kg_M[132] - ((l7_0*l6_0 + (l7_1*l6_1 + l7_2*l6_2)) + (l7_3*l6_3 + (l7_4*l6_4 + l7_5*l6_5))))*v6;
+  const double l8_6 = (0.0 - ((l8_0*l6_0 + (l8_1*l6_1 + l8_2*l6_2)) + (l8_3*l6_3 + (l8_4*l6_4 + l8_5*l6_5))))*v6;
+  const double l9_6 = (0.0 - ((l9_0*l6_0 + (l9_1*l6_1 + l9_2*l6_2)) + (l9_3*l6_3 + (l9_4*l6_4 + l9_5*l6_5))))*v6;
+  const double l10_6 = (0.0 - ((l10_0*l6_0 + (l10_1*l6_1 + l10_2*l6_2)) + (l10_3*l6_3 + (l10_4*l6_4 + l10_5*l6_5))))*v6;
+  const double l11_6 = (0.0 - ((l11_0*l6_0 + (l11_1*l6_1 + l11_2*l6_2)) + (l11_3*l6_3 + (l11_4*l6_4 + l11_5*l6_5))))*v6;
+  const double l12_6 = (kg_M[222] - ((l12_0*l6_0 + (l12_1*l6_1 + l12_2*l6_2)) + (l12_3*l6_3 + (l12_4*l6_4 + l12_5*l6_5))))*v6;
+  const double l13_6 = (kg_M[240] - ((l13_0*l6_0 + (l13_1*l6_1 + l13_2*l6_2)) + (l13_3*l6_3 + (l13_4*l6_4 + l13_5*l6_5))))*v6;
+  const double l14_6 = (kg_M[258] - ((l14_0*l6_0 + (l14_1*l6_1 + l14_2*l6_2)) + (l14_3*l6_3 + (l14_4*l6_4 + l14_5*l6_5))))*v6;
+  const double l15_6 = (kg_M[276] - ((l15_0*l6_0 + (l15_1*l6_1 + l15_2*l6_2)) + (l15_3*l6_3 + (l15_4*l6_4 + l15_5*l6_5))))*v6;
+  const double l16_6 = (0.0 - ((l16_0*l6_0 + (l16_1*l6_1 + l16_2*l6_2)) + (l16_3*l6_3 + (l16_4*l6_4 + l16_5*l6_5))))*v6;
+  const double l17_6 = (0.0 - ((l17_0*l6_0 + (l17_1*l6_1 + l17_2*l6_2)) + (l17_3*l6_3 + (l17_4*l6_4 + l17_5*l6_5))))*v6;
+  const double d7 = kg_M[133] - ((l7_0*l7_0 + (l7_1*l7_1 + l7_2*l7_2)) + ((l7_3*l7_3 + l7_4*l7_4) + (l7_5*l7_5 + l7_6*l7_6)));
+  if (!(d7 > 0.0)) return 1;
+  const double v7 = 1.0/std::sqrt(d7);
+  const double l8_7 = (0.0 - ((l8_0*l7_0 + (l8_1*l7_1 + l8_2*l7_2)) + ((l8_3*l7_3 + l8_4*l7_4) + (l8_5*l7_5 + l8_6*l7_6))))*v7;
+  const double l9_7 = (0.0 - ((l9_0*l7_0 + (l9_1*l7_1 + l9_2*l7_2)) + ((l9_3*l7_3 + l9_4*l7_4) + (l9_5*l7_5 + l9_6*l7_6))))*v7;
+  const double l10_7 = (0.0 - ((l10_0*l7_0 + (l10_1*l7_1 + l10_2*l7_2)) + ((l10_3*l7_3 + l10_4*l7_4) + (l10_5*l7_5 + l10_6*l7_6))))*v7;
+  const double l11_7 = (0.0 - ((l11_0*l7_0 + (l11_1*l7_1 + l11_2*l7_2)) + ((l11_3*l7_3 + l11_4*l7_4) + (l11_5*l7_5 + l11_6*l7_6))))*v7;
+  const double l12_7 = (kg_M[223] - ((l12_0*l7_0 + (l12_1*l7_1 + l12_2*l7_2)) + ((l12_3*l7_3 + l12_4*l7_4) + (l12_5*l7_5 + l12_6*l7_6))))*v7;
+  const double l13_7 = (kg_M[241] - ((l13_0*l7_0 + (l13_1*l7_1 + l13_2*l7_2)) + ((l13_3*l7_3 + l13_4*l7_4) + (l13_5*l7_5 + l13_6*l7_6))))*v7;
+  const double l14_7 = (kg_M[259] - ((l14_0*l7_0 + (l14_1*l7_1 + l14_2*l7_2)) + ((l14_3*l7_3 + l14_4*l7_4) + (l14_5*l7_5 + l14_6*l7_6))))*v7;
+  const double l15_7 = (kg_M[277] - ((l15_0*l7_0 + (l15_1*l7_1 + l15_2*l7_2)) + ((l15_3*l7_3 + l15_4*l7_4) + (l15_5*l7_5 + l15_6*l7_6))))*v7;
+  const double l16_7 = (0.0 - ((l16_0*l7_0 + (l16_1*l7_1 + l16_2*l7_2)) + ((l16_3*l7_3 + l16_4*l7_4) + (l16_5*l7_5 + l16_6*l7_6))))*v7;
+  const double l17_7 = (0.0 - ((l17_0*l7_0 + (l17_1*l7_1 + l17_2*l7_2)) + ((l17_3*l7_3 + l17_4*l7_4) + (l17_5*l7_5 + l17_6*l7_6))))*v7;
+  const double d8 = kg_M[152] - (((l8_0*l8_0 + l8_1*l8_1) + (l8_2*l8_2 + l8_3*l8_3)) + ((l8_4*l8_4 + l8_5*l8_5) + (l8_6*l8_6 + l8_7*l8_7)));
+  if (!(d8 > 0.0)) return 1;
+  const double v8 = 1.0/std::sqrt(d8);
+  const double l9_8 = (kg_M[170] - (((l9_0*l8_0 + l9_1*l8_1) + (l9_2*l8_2 + l9_3*l8_3)) + ((l9_4*l8_4 + l9_5*l8_5) + (l9_6*l8_6 + l9_7*l8_7))))*v8;
+  const double l10_8 = (0.0 - (((l10_0*l8_0 + l10_1*l8_1) + (l10_2*l8_2 + l10_3*l8_3)) + ((l10_4*l8_4 + l10_5*l8_5) + (l10_6*l8_6 + l10_7*l8_7))))*v8;
+  const double l11_8 = (0.0 - (((l11_0*l8_0 + l11_1*l8_1) + (l11_2*l8_2 + l11_3*l8_3)) + ((l11_4*l8_4 + l11_5*l8_5) + (l11_6*l8_6 + l11_7*l8_7))))*v8;
+  const double l12_8 = (kg_M[224] - (((l12_0*l8_0 + l12_1*l8_1) + (l12_2*l8_2 + l12_3*l8_3)) + ((l12_4*l8_4 + l12_5*l8_5) + (l12_6*l8_6 + l12_7*l8_7))))*v8;
+  const double l13_8 = (kg_M[242] - (((l13_0*l8_0 + l13_1*l8_1) + (l13_2*l8_2 + l13_3*l8_3)) + ((l13_4*l8_4 + l13_5*l8_5) + (l13_6*l8_6 + l13_7*l8_7))))*v8;
+  const double l14_8 = (kg_M[260] - (((l14_0*l8_0 + l14_1*l8_1) + (l14_2*l8_2 + l14_3*l8_3)) + ((l14_4*l8_4 + l14_5*l8_5) + (l14_6*l8_6 + l14_7*l8_7))))*v8;
+  const double l15_8 = (kg_M[278] - (((l15_0*l8_0 + l15_1*l8_1) + (l15_2*l8_2 + l15_3*l8_3)) + ((l15_4*l8_4 + l15_5*l8_5) + (l15_6*l8_6 + l15_7*l8_7))))*v8;
+  const double l16_8 = (0.0 - (((l16_0*l8_0 + l16_1*l8_1) + (l16_2*l8_2 + l16_3*l8_3)) + ((l16_4*l8_4 + l16_5*l8_5) + (l16_6*l8_6 + l16_7*l8_7))))*v8;
+  const double l17_8 = (0.0 - (((l17_0*l8_0 + l17_1*l8_1) + (l17_2*l8_2 + l17_3*l8_3)) + ((l17_4*l8_4 + l17_5*l8_5) + (l17_6*l8_6 + l17_7*l8_7))))*v8;
+  const double d9 = kg_M[171] - (((l9_0*l9_0 + l9_1*l9_1) + (l9_2*l9_2 + l9_3*l9_3)) + ((l9_4*l9_4 + l9_5*l9_5) + (l9_6*l9_6 + (l9_7*l9_7 + l9_8*l9_8))));
+  if (!(d9 > 0.0)) return 1;
+  const double v9 = 1.0/std::sqrt(d9);
+  const double l10_9 = (0.0 - (((l10_0*l9_0 + l10_1*l9_1) + (l10_2*l9_2 + l10_3*l9_3)) + ((l10_4*l9_4 + l10_5*l9_5) + (l10_6*l9_6 + (l10_7*l9_7 + l10_8*l9_8)))))*v9;
+  const double l11_9 = (0.0 - (((l11_0*l9_0 + l11_1*l9_1) + (l11_2*l9_2 + l11_3*l9_3)) + ((l11_4*l9_4 + l11_5*l9_5) + (l11_6*l9_6 + (l11_7*l9_7 + l11_8*l9_8)))))*v9;
+  const double l12_9 = (kg_M[225] - (((l12_0*l9_0 + l12_1*l9_1) + (l12_2*l9_2 + l12_3*l9_3)) + ((l12_4*l9_4 + l12_5*l9_5) + (l12_6*l9_6 + (l12_7*l9_7 + l12_8*l9_8)))))*v9;
+  const double l13_9 = (kg_M[243] - (((l13_0*l9_0 + l13_1*l9_1) + (l13_2*l9_2 + l13_3*l9_3)) + ((l13_4*l9_4 + l13_5*l9_5) + (l13_6*l9_6 + (l13_7*l9_7 + l13_8*l9_8)))))*v9;
+  const double l14_9 = (kg_M[261] - (((l14_0*l9_0 + l14_1*l9_1) + (l14_2*l9_2 + l14_3*l9_3)) + ((l14_4*l9_4 + l14_5*l9_5) + (l14_6*l9_6 + (l14_7*l9_7 + l14_8*l9_8)))))*v9;
+  const double l15_9 = (kg_M[279] - (((l15_0*l9_0 + l15_1*l9_1) + (l15_2*l9_2 + l15_3*l9_3)) + ((l15_4*l9_4 + l15_5*l9_5) + (l15_6*l9_6 + (l15_7*l9_7 + l15_8*l9_8)))))*v9;
+  const double l16_9 = (0.0 - (((l16_0*l9_0 + l16_1*l9_1) + (l16_2*l9_2 + l16_3*l9_3)) + ((l16_4*l9_4 + l16_5*l9_5) + (l16_6*l9_6 + (l16_7*l9_7 + l16_8*l9_8)))))*v9;
+  const double l17_9 = (0.0 - (((l17_0*l9_0 + l17_1*l9_1) + (l17_2*l9_2 + l17_3*l9_3)) + ((l17_4*l9_4 + l17_5*l9_5) + (l17_6*l9_6 + (l17_7*l9_7 + l17_8*l9_8)))))*v9;
+  const double d10 = kg_M[190] - (((l10_0*l10_0 + l10_1*l10_1) + (l10_2*l10_2 + (l10_3*l10_3 + l10_4*l10_4))) + ((l10_5*l10_5 + l10_6*l10_6) + (l10_7*l10_7 + (l10_8*l10_8 + l10_9*l10_9))));
+  if (!(d10 > 0.0)) return 1;
+  const double v10 = 1.0/std::sqrt(d10);
+  const double l11_10 = (kg_M[208] - (((l11_0*l10_0 + l11_1*l10_1) + (l11_2*l10_2 + (l11_3*l10_3 + l11_4*l10_4))) + ((l11_5*l10_5 + l11_6*l10_6) + (l11_7*l10_7 + (l11_8*l10_8 + l11_9*l10_9)))))*v10;
+  const double l12_10 = (kg_M[226] - (((l12_0*l10_0 + l12_1*l10_1) + (l12_2*l10_2 + (l12_3*l10_3 + l12_4*l10_4))) + ((l12_5*l10_5 + l12_6*l10_6) + (l12_7*l10_7 + (l12_8*l10_8 + l12_9*l10_9)))))*v10;
+  const double l13_10 = (kg_M[244] - (((l13_0*l10_0 + l13_1*l10_1) + (l13_2*l10_2 + (l13_3*l10_3 + l13_4*l10_4))) + ((l13_5*l10_5 + l13_6*l10_6) + (l13_7*l10_7 + (l13_8*l10_8 + l13_9*l10_9)))))*v10;
+  const double l14_10 = (kg_M[262] - (((l14_0*l10_0 + l14_1*l10_1) + (l14_2*l10_2 + (l14_3*l10_3 + l14_4*l10_4))) + ((l14_5*l10_5 + l14_6*l10_6) + (l14_7*l10_7 + (l14_8*l10_8 + l14_9*l10_9)))))*v10;
+  const double l15_10 = (kg_M[280] - (((l15_0*l10_0 + l15_1*l10_1) + (l15_2*l10_2 + (l15_3*l10_3 + l15_4*l10_4))) + ((l15_5*l10_5 + l15_6*l10_6) + (l15_7*l10_7 + (l15_8*l10_8 + l15_9*l10_9)))))*v10;
+  const double l16_10 = (0.0 - (((l16_0*l10_0 + l16_1*l10_1) + (l16_2*l10_2 + (l16_3*l10_3 + l16_4*l10_4))) + ((l16_5*l10_5 + l16_6*l10_6) + (l16_7*l10_7 + (l16_8*l10_8 + l16_9*l10_9)))))*v10;
+  const double l17_10 = (0.0 - (((l17_0*l10_0 + l17_1*l10_1) + (l17_2*l10_2 + (l17_3*l10_3 + l17_4*l10_4))) + ((l17_5*l10_5 + l17_6*l10_6) + (l17_7*l10_7 + (l17_8*l10_8 + l17_9*l10_9)))))*v10;
+  const double d11 = kg_M[209] - (((l11_0*l11_0 + l11_1*l11_1) + (l11_2*l11_2 + (l11_3*l11_3 + l11_4*l11_4))) + ((l11_5*l11_5 + (l11_6*l11_6 + l11_7*l11_7)) + (l11_8*l11_8 + (l11_9*l11_9 + l11_10*l11_10))));
+  if (!(d11 > 0.0)) return 1;
+  const double v11 = 1.0/std::sqrt(d11);
+  const double l12_11 = (kg_M[227] - (((l12_0*l11_0 + l12_1*l11_1) + (l12_2*l11_2 + (l12_3*l11_3 + l12_4*l11_4))) + ((l12_5*l11_5 + (l12_6*l11_6 + l12_7*l11_7)) + (l12_8*l11_8 + (l12_9*l11_9 + l12_10*l11_10)))))*v11;
+  const double l13_11 = (kg_M[245] - (((l13_0*l11_0 + l13_1*l11_1) + (l13_2*l11_2 + (l13_3*l11_3 + l13_4*l11_4))) + ((l13_5*l11_5 + (l13_6*l11_6 + l13_7*l11_7)) + (l13_8*l11_8 + (l13_9*l11_9 + l13_10*l11_10)))))*v11;
+  const double l14_11 = (kg_M[263] - (((l14_0*l11_0 + l14_1*l11_1) + (l14_2*l11_2 + (l14_3*l11_3 + l14_4*l11_4))) + ((l14_5*l11_5 + (l14_6*l11_6 + l14_7*l11_7)) + (l14_8*l11_8 + (l14_9*l11_9 + l14_10*l11_10)))))*v11;
+  const double l15_11 = (kg_M[281] - (((l15_0*l11_0 + l15_1*l11_1) + (l15_2*l11_2 + (l15_3*l11_3 + l15_4*l11_4))) + ((l15_5*l11_5 + (l15_6*l11_6 + l15_7*l11_7)) + (l15_8*l11_8 + (l15_9*l11_9 + l15_10*l11_10)))))*v11;
+  const double l16_11 = (0.0 - (((l16_0*l11_0 + l16_1*l11_1) + (l16_2*l11_2 + (l16_3*l11_3 + l16_4*l11_4))) + ((l16_5*l11_5 + (l16_6*l11_6 + l16_7*l11_7)) + (l16_8*l11_8 + (l16_9*l11_9 + l16_10*l11_10)))))*v11;
+  const double l17_11 = (0.0 - (((l17_0*l11_0 + l17_1*l11_1) + (l17_2*l11_2 + (l17_3*l11_3 + l17_4*l11_4))) + ((l17_5*l11_5 + (l17_6*l11_6 + l17_7*l11_7)) + (l17_8*l11_8 + (l17_9*l11_9 + l17_10*l11_10)))))*v11;
+  const double d12 = kg_M[228] - (((l12_0*l12_0 + (l12_1*l12_1 + l12_2*l12_2)) + (l12_3*l12_3 + (l12_4*l12_4 + l12_5*l12_5))) + ((l12_6*l12_6 + (l12_7*l12_7 + l12_8*l12_8)) + (l12_9*l12_9 + (l12_10*l12_10 + l12_11*l12_11))));
+  if (!(d12 > 0.0)) return 1;
+  const double v12 = 1.0/std::sqrt(d12);
+  const double l13_12 = (kg_M[246] - (((l13_0*l12_0 + (l13_1*l12_1 + l13_2*l12_2)) + (l13_3*l12_3 + (l13_4*l12_4 + l13_5*l12_5))) + ((l13_6*l12_6 + (l13_7*l12_7 + l13_8*l12_8)) + (l13_9*l12_9 + (l13_10*l12_10 + l13_11*l12_11)))))*v12;
+  const double l14_12 = (kg_M[264] - (((l14_0*l12_0 + (l14_1*l12_1 + l14_2*l12_2)) + (l14_3*l12_3 + (l14_4*l12_4 + l14_5*l12_5))) + ((l14_6*l12_6 + (l14_7*l12_7 + l14_8*l12_8)) + (l14_9*l12_9 + (l14_10*l12_10 + l14_11*l12_11)))))*v12;
+  const double l15_12 = (kg_M[282] - (((l15_0*l12_0 + (l15_1*l12_1 + l15_2*l12_2)) + (l15_3*l12_3 + (l15_4*l12_4 + l15_5*l12_5))) + ((l15_6*l12_6 + (l15_7*l12_7 + l15_8*l12_8)) + (l15_9*l12_9 + (l15_10*l12_10 + l15_11*l12_11)))))*v12;
+  const double l16_12 = (kg_M[300] - (((l16_0*l12_0 + (l16_1*l12_1 + l16_2*l12_2)) + (l16_3*l12_3 + (l16_4*l12_4 + l16_5*l12_5))) + ((l16_6*l12_6 + (l16_7*l12_7 + l16_8*l12_8)) + (l16_9*l12_9 + (l16_10*l12_10 + l16_11*l12_11)))))*v12;
+  const double l17_12 = (kg_M[318] - (((l17_0*l12_0 + (l17_1*l12_1 + l17_2*l12_2)) + (l17_3*l12_3 + (l17_4*l12_4 + l17_5*l12_5))) + ((l17_6*l12_6 + (l17_7*l12_7 + l17_8*l12_8)) + (l17_9*l12_9 + (l17_10*l12_10 + l17_11*l12_11)))))*v12;
+  const double d13 = kg_M[247] - (((l13_0*l13_0 + (l13_1*l13_1 + l13_2*l13_2)) + (l13_3*l13_3 + (l13_4*l13_4 + l13_5*l13_5))) + ((l13_6*l13_6 + (l13_7*l13_7 + l13_8*l13_8)) + ((l13_9*l13_9 + l13_10*l13_10) + (l13_11*l13_11 + l13_12*l13_12))));
+  if (!(d13 > 0.0)) return 1;
+  const double v13 = 1.0/std::sqrt(d13);
+  const double l14_13 = (kg_M[265] - (((l14_0*l13_0 + (l14_1*l13_1 + l14_2*l13_2)) + (l14_3*l13_3 + (l14_4*l13_4 + l14_5*l13_5))) + ((l14_6*l13_6 + (l14_7*l13_7 + l14_8*l13_8)) + ((l14_9*l13_9 + l14_10*l13_10) + (l14_11*l13_11 + l14_12*l13_12)))))*v13;
+  const double l15_13 = (kg_M[283] - (((l15_0*l13_0 + (l15_1*l13_1 + l15_2*l13_2)) + (l15_3*l13_3 + (l15_4*l13_4 + l15_5*l13_5))) + ((l15_6*l13_6 + (l15_7*l13_7 + l15_8*l13_8)) + ((l15_9*l13_9 + l15_10*l13_10) + (l15_11*l13_11 + l15_12*l13_12)))))*v13;
+  const double l16_13 = (kg_M[301] - (((l16_0*l13_0 + (l16_1*l13_1 + l16_2*l13_2)) + (l16_3*l13_3 + (l16_4*l13_4 + l16_5*l13_5))) + ((l16_6*l13_6 + (l16_7*l13_7 + l16_8*l13_8)) + ((l16_9*l13_9 + l16_10*l13_10) + (l16_11*l13_11 + l16_12*l13_12)))))*v13;
+  const double l17_13 = (kg_M[319] - (((l17_0*l13_0 + (l17_1*l13_1 + l17_2*l13_2)) + (l17_3*l13_3 + (l17_4*l13_4 + l17_5*l13_5))) + ((l17_6*l13_6 + (l17_7*l13_7 + l17_8*l13_8)) + ((l17_9*l13_9 + l17_10*l13_10) + (l17_11*l13_11 + l17_12*l13_12)))))*v13;
+  const double d14 = kg_M[266] - (((l14_0*l14_0 + (l14_1*l14_1 + l14_2*l14_2)) + ((l14_3*l14_3 + l14_4*l14_4) + (l14_5*l14_5 + l14_6*l14_6))) + ((l14_7*l14_7 + (l14_8*l14_8 + l14_9*l14_9)) + ((l14_10*l14_10 + l14_11*l14_11) + (l14_12*l14_12 + l14_13*l14_13))));
+  if (!(d14 > 0.0)) return 1;
+  const double v14 = 1.0/std::sqrt(d14);
+  const double l15_14 = (kg_M[284] - (((l15_0*l14_0 + (l15_1*l14_1 + l15_2*l14_2)) + ((l15_3*l14_3 + l15_4*l14_4) + (l15_5*l14_5 + l15_6*l14_6))) + ((l15_7*l14_7 + (l15_8*l14_8 + l15_9*l14_9)) + ((l15_10*l14_10 + l15_11*l14_11) + (l15_12*l14_12 + l15_13*l14_13)))))*v14;
+  const double l16_14 = (kg_M[302] - (((l16_0*l14_0 + (l16_1*l14_1 + l16_2*l14_2)) + ((l16_3*l14_3 + l16_4*l14_4) + (l16_5*l14_5 + l16_6*l14_6))) + ((l16_7*l14_7 + (l16_8*l14_8 + l16_9*l14_9)) + ((l16_10*l14_10 + l16_11*l14_11) + (l16_12*l14_12 + l16_13*l14_13)))))*v14;
+  const double l17_14 = (kg_M[320] - (((l17_0*l14_0 + (l17_1*l14_1 + l17_2*l14_2)) + ((l17_3*l14_3 + l17_4*l14_4) + (l17_5*l14_5 + l17_6*l14_6))) + ((l17_7*l14_7 + (l17_8*l14_8 + l17_9*l14_9)) + ((l17_10*l14_10 + l17_11*l14_11) + (l17_12*l14_12 + l17_13*l14_13)))))*v14;
+  const double d15 = kg_M[285] - (((l15_0*l15_0 + (l15_1*l15_1 + l15_2*l15_2)) + ((l15_3*l15_3 + l15_4*l15_4) + (l15_5*l15_5 + l15_6*l15_6))) + (((l15_7*l15_7 + l15_8*l15_8) + (l15_9*l15_9 + l15_10*l15_10)) + ((l15_11*l15_11 + l15_12*l15_12) + (l15_13*l15_13 + l15_14*l15_14))));
+  if (!(d15 > 0.0)) return 1;
+  const double v15 = 1.0/std::sqrt(d15);
+  const double l16_15 = (kg_M[303] - (((l16_0*l15_0 + (l16_1*l15_1 + l16_2*l15_2)) + ((l16_3*l15_3 + l16_4*l15_4) + (l16_5*l15_5 + l16_6*l15_6))) + (((l16_7*l15_7 + l16_8*l15_8) + (l16_9*l15_9 + l16_10*l15_10)) + ((l16_11*l15_11 + l16_12*l15_12) + (l16_13*l15_13 + l16_14*l15_14)))))*v15;
+  const double l17_15 = (kg_M[321] - (((l17_0*l15_0 + (l17_1*l15_1 + l17_2*l15_2)) + ((l17_3*l15_3 + l17_4*l15_4) + (l17_5*l15_5 + l17_6*l15_6))) + (((l17_7*l15_7 + l17_8*l15_8) + (l17_9*l15_9 + l17_10*l15_10)) + ((l17_11*l15_11 + l17_12*l15_12) + (l17_13*l15_13 + l17_14*l15_14)))))*v15;
+  const double d16 = kg_M[304] - ((((l16_0*l16_0 + l16_1*l16_1) + (l16_2*l16_2 + l16_3*l16_3)) + ((l16_4*l16_4 + l16_5*l16_5) + (l16_6*l16_6 + l16_7*l16_7))) + (((l16_8*l16_8 + l16_9*l16_9) + (l16_10*l16_10 + l16_11*l16_11)) + ((l16_12*l16_12 + l16_13*l16_13) + (l16_14*l16_14 + l16_15*l16_15))));
+  if (!(d16 > 0.0)) return 1;
+  const double v16 = 1.0/std::sqrt(d16);
+  const double l17_16 = (kg_M[322] - ((((l17_0*l16_0 + l17_1*l16_1) + (l17_2*l16_2 + l17_3*l16_3)) + ((l17_4*l16_4 + l17_5*l16_5) + (l17_6*l16_6 + l17_7*l16_7))) + (((l17_8*l16_8 + l17_9*l16_9) + (l17_10*l16_10 + l17_11*l16_11)) + ((l17_12*l16_12 + l17_13*l16_13) + (l17_14*l16_14 + l17_15*l16_15)))))*v16;
+  const double d17 = kg_M[323] - ((((l17_0*l17_0 + l17_1*l17_1) + (l17_2*l17_2 + l17_3*l17_3)) + ((l17_4*l17_4 + l17_5*l17_5) + (l17_6*l17_6 + l17_7*l17_7))) + (((l17_8*l17_8 + l17_9*l17_9) + (l17_10*l17_10 + l17_11*l17_11)) + ((l17_12*l17_12 + l17_13*l17_13) + (l17_14*l17_14 + (l17_15*l17_15 + l17_16*l17_16)))));
+  if (!(d17 > 0.0)) return 1;
+  const double v17 = 1.0/std::sqrt(d17);
+  const double y0 = (kg_x[0])*v0;
+  const double y1 = (kg_x[1])*v1;
+  const double y2 = (kg_x[2] - (l2_0*y0 + l2_1*y1))*v2;
+  const double y3 = (kg_x[3] - (l3_0*y0 + (l3_1*y1 + l3_2*y2)))*v3;
+  const double y4 = (kg_x[4] - ((l4_0*y0 + l4_1*y1) + (l4_2*y2 + l4_3*y3)))*v4;
+  const double y5 = (kg_x[5] - ((l5_0*y0 + l5_1*y1) + (l5_2*y2 + (l5_3*y3 + l5_4*y4))))*v5;
+  const double y6 = (kg_x[6] - ((l6_0*y0 + (l6_1*y1 + l6_2*y2)) + (l6_3*y3 + (l6_4*y4 + l6_5*y5))))*v6;
+  const double y7 = (kg_x[7] - ((l7_0*y0 + (l7_1*y1 + l7_2*y2)) + ((l7_3*y3 + l7_4*y4) + (l7_5*y5 + l7_6*y6))))*v7;
+  const double y8 = (kg_x[8] - (((l8_0*y0 + l8_1*y1) + (l8_2*y2 + l8_3*y3)) + ((l8_4*y4 + l8_5*y5) + (l8_6*y6 + l8_7*y7))))*v8;
+  const double y9 = (kg_x[9] - (((l9_0*y0 + l9_1*y1) + (l9_2*y2 + l9_3*y3)) + ((l9_4*y4 + l9_5*y5) + (l9_6*y6 + (l9_7*y7 + l9_8*y8)))))*v9;
+  const double y10 = (kg_x[10] - (((l10_0*y0 + l10_1*y1) + (l10_2*y2 + (l10_3*y3 + l10_4*y4))) + ((l10_5*y5 + l10_6*y6) + (l10_7*y7 + (l10_8*y8 + l10_9*y9)))))*v10;
+  const double y11 = (kg_x[11] - (((l11_0*y0 + l11_1*y1) + (l11_2*y2 + (l11_3*y3 + l11_4*y4))) + ((l11_5*y5 + (l11_6*y6 + l11_7*y7)) + (l11_8*y8 + (l11_9*y9 + l11_10*y10)))))*v11;
+  const double y12 = (kg_x[12] - (((l12_0*y0 + (l12_1*y1 + l12_2*y2)) + (l12_3*y3 + (l12_4*y4 + l12_5*y5))) + ((l12_6*y6 + (l12_7*y7 + l12_8*y8)) + (l12_9*y9 + (l12_10*y10 + l12_11*y11)))))*v12;
+  const double y13 = (kg_x[13] - (((l13_0*y0 + (l13_1*y1 + l13_2*y2)) + (l13_3*y3 + (l13_4*y4 + l13_5*y5))) + ((l13_6*y6 + (l13_7*y7 + l13_8*y8)) + ((l13_9*y9 + l13_10*y10) + (l13_11*y11 + l13_12*y12)))))*v13;
+  const double y14 = (kg_x[14] - (((l14_0*y0 + (l14_1*y1 + l14_2*y2)) + ((l14_3*y3 + l14_4*y4) + (l14_5*y5 + l14_6*y6))) + ((l14_7*y7 + (l14_8*y8 + l14_9*y9)) + ((l14_10*y10 + l14_11*y11) + (l14_12*y12 + l14_13*y13)))))*v14;
+  const double y15 = (kg_x[15] - (((l15_0*y0 + (l15_1*y1 + l15_2*y2)) + ((l15_3*y3 + l15_4*y4) + (l15_5*y5 + l15_6*y6))) + (((l15_7*y7 + l15_8*y8) + (l15_9*y9 + l15_10*y10)) + ((l15_11*y11 + l15_12*y12) + (l15_13*y13 + l15_14*y14)))))*v15;
+  const double y16 = (kg_x[16] - ((((l16_0*y0 + l16_1*y1) + (l16_2*y2 + l16_3*y3)) + ((l16_4*y4 + l16_5*y5) + (l16_6*y6 + l16_7*y7))) + (((l16_8*y8 + l16_9*y9) + (l16_10*y10 + l16_11*y11)) + ((l16_12*y12 + l16_13*y13) + (l16_14*y14 + l16_15*y15)))))*v16;
+  const double y17 = (kg_x[17] - ((((l17_0*y0 + l17_1*y1) + (l17_2*y2 + l17_3*y3)) + ((l17_4*y4 + l17_5*y5) + (l17_6*y6 + l17_7*y7))) + (((l17_8*y8 + l17_9*y9) + (l17_10*y10 + l17_11*y11)) + ((l17_12*y12 + l17_13*y13) + (l17_14*y14 + (l17_15*y15 + l17_16*y16))))))*v17;
+  kg_x[17] = (y17)*v17;
+  kg_x[16] = (y16 - l17_16*kg_x[17])*v16;
+  kg_x[15] = (y15 - (l16_15*kg_x[16] + l17_15*kg_x[17]))*v15;
+  kg_x[14] = (y14 - (l15_14*kg_x[15] + (l16_14*kg_x[16] + l17_14*kg_x[17])))*v14;
+  kg_x[13] = (y13 - ((l14_13*kg_x[14] + l15_13*kg_x[15]) + (l16_13*kg_x[16] + l17_13*kg_x[17])))*v13;
+  kg_x[12] = (y12 - ((l13_12*kg_x[13] + l14_12*kg_x[14]) + (l15_12*kg_x[15] + (l16_12*kg_x[16] + l17_12*kg_x[17]))))*v12;
+  kg_x[11] = (y11 - ((l12_11*kg_x[12] + (l13_11*kg_x[13] + l14_11*kg_x[14])) + (l15_11*kg_x[15] + (l16_11*kg_x[16] + l17_11*kg_x[17]))))*v11;
+  kg_x[10] = (y10 - ((l11_10*kg_x[11] + (l12_10*kg_x[12] + l13_10*kg_x[13])) + ((l14_10*kg_x[14] + l15_10*kg_x[15]) + (l16_10*kg_x[16] + l17_10*kg_x[17]))))*v10;
+  kg_x[9] = (y9 - (((l10_9*kg_x[10] + l11_9*kg_x[11]) + (l12_9*kg_x[12] + l13_9*kg_x[13])) + ((l14_9*kg_x[14] + l15_9*kg_x[15]) + (l16_9*kg_x[16] + l17_9*kg_x[17]))))*v9;
+  kg_x[8] = (y8 - (((l9_8*kg_x[9] + l10_8*kg_x[10]) + (l11_8*kg_x[11] + l12_8*kg_x[12])) + ((l13_8*kg_x[13] + l14_8*kg_x[14]) + (l15_8*kg_x[15] + (l16_8*kg_x[16] + l17_8*kg_x[17])))))*v8;
+  kg_x[7] = (y7 - (((l8_7*kg_x[8] + l9_7*kg_x[9]) + (l10_7*kg_x[10] + (l11_7*kg_x[11] + l12_7*kg_x[12]))) + ((l13_7*kg_x[13] + l14_7*kg_x[14]) + (l15_7*kg_x[15] + (l16_7*kg_x[16] + l17_7*kg_x[17])))))*v7;
+  kg_x[6] = (y6 - (((l7_6*kg_x[7] + l8_6*kg_x[8]) + (l9_6*kg_x[9] + (l10_6*kg_x[10] + l11_6*kg_x[11]))) + ((l12_6*kg_x[12] + (l13_6*kg_x[13] + l14_6*kg_x[14])) + (l15_6*kg_x[15] + (l16_6*kg_x[16] + l17_6*kg_x[17])))))*v6;
+  kg_x[5] = (y5 - (((l6_5*kg_x[6] + (l7_5*kg_x[7] + l8_5*kg_x[8])) + (l9_5*kg_x[9] + (l10_5*kg_x[10] + l11_5*kg_x[11]))) + ((l12_5*kg_x[12] + (l13_5*kg_x[13] + l14_5*kg_x[14])) + (l15_5*kg_x[15] + (l16_5*kg_x[16] + l17_5*kg_x[17])))))*v5;
+  kg_x[4] = (y4 - (((l5_4*kg_x[5] + (l6_4*kg_x[6] + l7_4*kg_x[7])) + (l8_4*kg_x[8] + (l9_4*kg_x[9] + l10_4*kg_x[10]))) + ((l11_4*kg_x[11] + (l12_4*kg_x[12] + l13_4*kg_x[13])) + ((l14_4*kg_x[14] + l15_4*kg_x[15]) + (l16_4*kg_x[16] + l17_4*kg_x[17])))))*v4;
+  kg_x[3] = (y3 - (((l4_3*kg_x[4] + (l5_3*kg_x[5] + l6_3*kg_x[6])) + ((l7_3*kg_x[7] + l8_3*kg_x[8]) + (l9_3*kg_x[9] + l10_3*kg_x[10]))) + ((l11_3*kg_x[11] + (l12_3*kg_x[12] + l13_3*kg_x[13])) + ((l14_3*kg_x[14] + l15_3*kg_x[15]) + (l16_3*kg_x[16] + l17_3*kg_x[17])))))*v3;
+  kg_x[2] = (y2 - (((l3_2*kg_x[3] + (l4_2*kg_x[4] + l5_2*kg_x[5])) + ((l6_2*kg_x[6] + l7_2*kg_x[7]) + (l8_2*kg_x[8] + l9_2*kg_x[9]))) + (((l10_2*kg_x[10] + l11_2*kg_x[11]) + (l12_2*kg_x[12] + l13_2*kg_x[13])) + ((l14_2*kg_x[14] + l15_2*kg_x[15]) + (l16_2*kg_x[16] + l17_2*kg_x[17])))))*v2;
+  kg_x[1] = (y1 - ((((l2_1*kg_x[2] + l3_1*kg_x[3]) + (l4_1*kg_x[4] + l5_1*kg_x[5])) + ((l6_1*kg_x[6] + l7_1*kg_x[7]) + (l8_1*kg_x[8] + l9_1*kg_x[9]))) + (((l10_1*kg_x[10] + l11_1*kg_x[11]) + (l12_1*kg_x[12] + l13_1*kg_x[13])) + ((l14_1*kg_x[14] + l15_1*kg_x[15]) + (l16_1*kg_x[16] + l17_1*kg_x[17])))))*v1;
+  kg_x[0] = (y0 - ((((l2_0*kg_x[2] + l3_0*kg_x[3]) + (l4_0*kg_x[4] + l5_0*kg_x[5])) + ((l6_0*kg_x[6] + l7_0*kg_x[7]) + (l8_0*kg_x[8] + l9_0*kg_x[9]))) + (((l10_0*kg_x[10] + l11_0*kg_x[11]) + (l12_0*kg_x[12] + l13_0*kg_x[13])) + ((l14_0*kg_x[14] + l15_0*kg_x[15]) + (l16_0*kg_x[16] + l17_0*kg_x[17])))))*v0;
+  return 0;
+}
+
 // y (ny)
 void outputs(double t, const double* kg_q, const double* kg_u, const double* kg_udot, const double* kg_r,
              const double* kg_p, double* kg_y) {
@@ -2350,11 +2598,11 @@ const double q_initial[] = {0, 0, 1.4301999999999999, 0, 0, 0, 0, 0, 0, 0, 0, 0,
 const double u_initial[] = {0.6089, -3.6818, -0.5252, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
 
 const kanegen_model_abi model_abi = {
-    KANEGEN_MODEL_ABI_VERSION, "drop_jump_pin", "models/drop_jump/pin.toml", "816c888c45a8196e",
+    KANEGEN_MODEL_ABI_VERSION, "drop_jump_pin", "models/drop_jump/pin.toml", "c15633897eed85d2",
     18, 18, 12, 88, 181,
     q_names, u_names, input_names, parameter_names, parameter_units, parameter_defaults, output_names,
     q_initial, u_initial, 1,
-    mass_matrix_forcing, mass_matrix, kinematics, outputs,
+    mass_matrix_forcing, mass_matrix, kinematics, outputs, solve_mass_matrix,
 };
 
 }  // namespace

@@ -8,7 +8,7 @@
 //   r (1): F_ext
 //   p (4): m k c g
 //   y (6): block_x acceleration kinetic_energy gravity_energy spring_energy energy
-// source hash: 3ce2deaa1a7a04c2
+// source hash: 276ac57ed5fd5bd4
 
 #include <cmath>
 
@@ -44,6 +44,17 @@ void kinematics(double t, const double* kg_q, const double* kg_u, const double* 
   kg_qdot[0] = v;
 }
 
+// solve M x = b in place (x (nu) holds b), unrolled Cholesky; 1 when M is not positive definite
+int solve_mass_matrix(const double* kg_M, double* kg_x) {
+  // 1 x 1, 0 of 0 entries below the diagonal non-zero after fill-in
+  const double d0 = kg_M[0];
+  if (!(d0 > 0.0)) return 1;
+  const double v0 = 1.0/std::sqrt(d0);
+  const double y0 = (kg_x[0])*v0;
+  kg_x[0] = (y0)*v0;
+  return 0;
+}
+
 // y (ny)
 void outputs(double t, const double* kg_q, const double* kg_u, const double* kg_udot, const double* kg_r,
              const double* kg_p, double* kg_y) {
@@ -74,11 +85,11 @@ const double q_initial[] = {0.10000000000000001};
 const double u_initial[] = {0};
 
 const kanegen_model_abi model_abi = {
-    KANEGEN_MODEL_ABI_VERSION, "mass_spring_damper", "models/mass_spring_damper/mass_spring_damper.toml", "3ce2deaa1a7a04c2",
+    KANEGEN_MODEL_ABI_VERSION, "mass_spring_damper", "models/mass_spring_damper/mass_spring_damper.toml", "276ac57ed5fd5bd4",
     1, 1, 1, 4, 6,
     q_names, u_names, input_names, parameter_names, parameter_units, parameter_defaults, output_names,
     q_initial, u_initial, 1,
-    mass_matrix_forcing, mass_matrix, kinematics, outputs,
+    mass_matrix_forcing, mass_matrix, kinematics, outputs, solve_mass_matrix,
 };
 
 }  // namespace

@@ -8,7 +8,7 @@
 //   r (0):
 //   p (3): m l g
 //   y (5): bob_x bob_y kinetic_energy gravity_energy energy
-// source hash: 7e05d3c13cf853ba
+// source hash: 16122d10f5db7afc
 
 #include <cmath>
 
@@ -49,6 +49,17 @@ void kinematics(double t, const double* kg_q, const double* kg_u, const double* 
   kg_qdot[0] = u1;
 }
 
+// solve M x = b in place (x (nu) holds b), unrolled Cholesky; 1 when M is not positive definite
+int solve_mass_matrix(const double* kg_M, double* kg_x) {
+  // 1 x 1, 0 of 0 entries below the diagonal non-zero after fill-in
+  const double d0 = kg_M[0];
+  if (!(d0 > 0.0)) return 1;
+  const double v0 = 1.0/std::sqrt(d0);
+  const double y0 = (kg_x[0])*v0;
+  kg_x[0] = (y0)*v0;
+  return 0;
+}
+
 // y (ny)
 void outputs(double t, const double* kg_q, const double* kg_u, const double* kg_udot, const double* kg_r,
              const double* kg_p, double* kg_y) {
@@ -81,11 +92,11 @@ const double q_initial[] = {0.5};
 const double u_initial[] = {0};
 
 const kanegen_model_abi model_abi = {
-    KANEGEN_MODEL_ABI_VERSION, "pendulum", "models/pendulum/pendulum.toml", "7e05d3c13cf853ba",
+    KANEGEN_MODEL_ABI_VERSION, "pendulum", "models/pendulum/pendulum.toml", "16122d10f5db7afc",
     1, 1, 0, 3, 5,
     q_names, u_names, input_names, parameter_names, parameter_units, parameter_defaults, output_names,
     q_initial, u_initial, 0,
-    mass_matrix_forcing, mass_matrix, kinematics, outputs,
+    mass_matrix_forcing, mass_matrix, kinematics, outputs, solve_mass_matrix,
 };
 
 }  // namespace

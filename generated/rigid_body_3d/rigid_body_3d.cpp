@@ -8,7 +8,7 @@
 //   r (0):
 //   p (4): m I1 I2 I3
 //   y (8): omega_x omega_y omega_z kinetic_energy energy H_x H_y H_z
-// source hash: f3f5bae14e5cdc4e
+// source hash: f889255bef325311
 
 #include <cmath>
 
@@ -192,6 +192,30 @@ void kinematics(double t, const double* kg_q, const double* kg_u, const double* 
   kg_qdot[2] = u3 - std::sin(q2)*z2/z3;
 }
 
+// solve M x = b in place (x (nu) holds b), unrolled Cholesky; 1 when M is not positive definite
+int solve_mass_matrix(const double* kg_M, double* kg_x) {
+  // 3 x 3, 3 of 3 entries below the diagonal non-zero after fill-in
+  const double d0 = kg_M[0];
+  if (!(d0 > 0.0)) return 1;
+  const double v0 = 1.0/std::sqrt(d0);
+  const double l1_0 = (kg_M[3])*v0;
+  const double l2_0 = (kg_M[6])*v0;
+  const double d1 = kg_M[4] - l1_0*l1_0;
+  if (!(d1 > 0.0)) return 1;
+  const double v1 = 1.0/std::sqrt(d1);
+  const double l2_1 = (kg_M[7] - l2_0*l1_0)*v1;
+  const double d2 = kg_M[8] - (l2_0*l2_0 + l2_1*l2_1);
+  if (!(d2 > 0.0)) return 1;
+  const double v2 = 1.0/std::sqrt(d2);
+  const double y0 = (kg_x[0])*v0;
+  const double y1 = (kg_x[1] - l1_0*y0)*v1;
+  const double y2 = (kg_x[2] - (l2_0*y0 + l2_1*y1))*v2;
+  kg_x[2] = (y2)*v2;
+  kg_x[1] = (y1 - l2_1*kg_x[2])*v1;
+  kg_x[0] = (y0 - (l1_0*kg_x[1] + l2_0*kg_x[2]))*v0;
+  return 0;
+}
+
 // y (ny)
 void outputs(double t, const double* kg_q, const double* kg_u, const double* kg_udot, const double* kg_r,
              const double* kg_p, double* kg_y) {
@@ -252,11 +276,11 @@ const double q_initial[] = {0.10000000000000001, 0.20000000000000001, 0.29999999
 const double u_initial[] = {0.10000000000000001, 0.20000000000000001, 2};
 
 const kanegen_model_abi model_abi = {
-    KANEGEN_MODEL_ABI_VERSION, "rigid_body_3d", "models/rigid_body_3d/rigid_body_3d.toml", "f3f5bae14e5cdc4e",
+    KANEGEN_MODEL_ABI_VERSION, "rigid_body_3d", "models/rigid_body_3d/rigid_body_3d.toml", "f889255bef325311",
     3, 3, 0, 4, 8,
     q_names, u_names, input_names, parameter_names, parameter_units, parameter_defaults, output_names,
     q_initial, u_initial, 0,
-    mass_matrix_forcing, mass_matrix, kinematics, outputs,
+    mass_matrix_forcing, mass_matrix, kinematics, outputs, solve_mass_matrix,
 };
 
 }  // namespace

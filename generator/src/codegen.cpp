@@ -431,6 +431,76 @@ std::string double_array(const std::string& name, const std::vector<double>& v) 
   return s + "};\n";
 }
 
+// M x = b by Cholesky, unrolled over the structural non-zeros of M and their fill-in: the
+// elimination pattern is known when the equations are, so the factorisation is straight-line code
+// with no loop, index or zero test, and a tree's branches (zero blocks of M) cost nothing.
+// Numeric, not symbolic: nothing is inverted in closed form.
+// a + b + c + ... as a balanced tree, so the sums of an unrolled factorisation are not one long
+// chain of dependent additions
+std::string balanced_sum(const std::vector<std::string>& terms, size_t lo, size_t hi) {
+  if (hi - lo == 1) return terms[lo];
+  size_t mid = lo + (hi - lo) / 2;
+  return "(" + balanced_sum(terms, lo, mid) + " + " + balanced_sum(terms, mid, hi) + ")";
+}
+std::string minus_sum(const std::string& first, const std::vector<std::string>& products, size_t* count) {
+  if (products.empty()) return first;
+  *count += 2 * products.size();
+  return first + " - " + balanced_sum(products, 0, products.size());
+}
+
+std::string cholesky_solve(const std::vector<ex>& M, size_t n, size_t* ops) {
+  std::vector<std::vector<bool>> nz(n, std::vector<bool>(n, false));
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = 0; j <= i; ++j) nz[i][j] = !M[i * n + j].is_zero();
+  // fill-in: L_ij != 0 when M_ij != 0 or L_ik L_jk != 0 for some k < j
+  for (size_t j = 0; j < n; ++j)
+    for (size_t i = j + 1; i < n; ++i)
+      if (!nz[i][j])
+        for (size_t k = 0; k < j && !nz[i][j]; ++k) nz[i][j] = nz[i][k] && nz[j][k];
+  std::string o;
+  size_t count = 0, entries = 0;
+  auto L = [](size_t i, size_t j) { return fmt::format("l{}_{}", i, j); };
+  for (size_t j = 0; j < n; ++j) {
+    // diagonal
+    std::vector<std::string> p;
+    for (size_t k = 0; k < j; ++k)
+      if (nz[j][k]) p.push_back(L(j, k) + "*" + L(j, k));
+    o += fmt::format("  const double d{} = {};\n  if (!(d{} > 0.0)) return 1;\n", j,
+                     minus_sum(fmt::format("kg_M[{}]", j * n + j), p, &count), j);
+    o += fmt::format("  const double v{} = 1.0/std::sqrt(d{});\n", j, j);
+    count += 2;
+    // column below the diagonal
+    for (size_t i = j + 1; i < n; ++i) {
+      if (!nz[i][j]) continue;
+      ++entries;
+      std::vector<std::string> q;
+      for (size_t k = 0; k < j; ++k)
+        if (nz[i][k] && nz[j][k]) q.push_back(L(i, k) + "*" + L(j, k));
+      std::string e = M[i * n + j].is_zero() ? std::string("0.0") : fmt::format("kg_M[{}]", i * n + j);
+      o += fmt::format("  const double {} = ({})*v{};\n", L(i, j), minus_sum(e, q, &count), j);
+      ++count;
+    }
+  }
+  // forward and back substitution
+  for (size_t i = 0; i < n; ++i) {
+    std::vector<std::string> p;
+    for (size_t k = 0; k < i; ++k)
+      if (nz[i][k]) p.push_back(fmt::format("{}*y{}", L(i, k), k));
+    o += fmt::format("  const double y{} = ({})*v{};\n", i, minus_sum(fmt::format("kg_x[{}]", i), p, &count), i);
+    ++count;
+  }
+  for (size_t i = n; i-- > 0;) {
+    std::vector<std::string> p;
+    for (size_t k = i + 1; k < n; ++k)
+      if (nz[k][i]) p.push_back(fmt::format("{}*kg_x[{}]", L(k, i), k));
+    o += fmt::format("  kg_x[{}] = ({})*v{};\n", i, minus_sum(fmt::format("y{}", i), p, &count), i);
+    ++count;
+  }
+  *ops += count;
+  return fmt::format("  // {} x {}, {} of {} entries below the diagonal non-zero after fill-in\n", n, n, entries,
+                     n * (n - 1) / 2) + o;
+}
+
 struct Target {
   std::string lhs;
   ex value;
@@ -538,6 +608,9 @@ class Emitter {
     src << "// qdot (nq) = G(q, u, t, p)\n";
     src << "void kinematics(double t, const double* kg_q, const double* kg_u, const double* kg_p, double* kg_qdot) {\n";
     src << "  (void)t; (void)kg_q; (void)kg_u; (void)kg_p;\n" << g << "}\n\n";
+    src << "// solve M x = b in place (x (nu) holds b), unrolled Cholesky; 1 when M is not positive definite\n";
+    src << "int solve_mass_matrix(const double* kg_M, double* kg_x) {\n";
+    src << cholesky_solve(eq_.mass_matrix, nu, &ops_) << "  return 0;\n}\n\n";
     src << "// y (ny)\n";
     src << "void outputs(double t, const double* kg_q, const double* kg_u, const double* kg_udot, const double* kg_r,\n"
            "             const double* kg_p, double* kg_y) {\n";
@@ -553,7 +626,7 @@ class Emitter {
     src << fmt::format("    {}, {}, {}, {}, {},\n", nq, nu, nr, np, ny);
     src << "    q_names, u_names, input_names, parameter_names, parameter_units, parameter_defaults, output_names,\n";
     src << fmt::format("    q_initial, u_initial, {},\n", need_udot ? 1 : 0);
-    src << "    mass_matrix_forcing, mass_matrix, kinematics, outputs,\n};\n\n";
+    src << "    mass_matrix_forcing, mass_matrix, kinematics, outputs, solve_mass_matrix,\n};\n\n";
     src << "}  // namespace\n\n";
     src << fmt::format("extern \"C\" const kanegen_model_abi* kanegen_model_{}(void) {{ return &model_abi; }}\n", name);
     src << "#ifdef KANEGEN_MODEL_SHARED\n"

@@ -12,11 +12,12 @@ bool forward_dynamics(const Model& model, Data& d, double t, const double* q, co
   // M and F share their intermediate quantities
   abi.mass_matrix_forcing(t, q, u, r, p, d.M.data(), d.F.data());
   abi.kinematics(t, q, u, p, d.qdot.data());
-  // solve M u' = F (M symmetric: the row-major buffer is its own transpose)
-  d.M_col = d.M;
+  // solve M u' = F: the model's own unrolled sparse Cholesky, else Eigen's dense one
+  d.udot = d.F;
+  if (abi.solve_mass_matrix) return abi.solve_mass_matrix(d.M.data(), d.udot.data()) == 0;
+  d.M_col = d.M;  // M is symmetric: the row-major buffer is its own transpose
   d.llt.compute(d.M_col);
   if (d.llt.info() != Eigen::Success) return false;
-  d.udot = d.F;
   d.llt.solveInPlace(d.udot);
   return true;
 }

@@ -56,6 +56,50 @@ void check_against_symbolic(const std::string& name) {
   }
 }
 
+// the unrolled sparse Cholesky against Eigen's dense one, and its failure on a matrix that is not
+// positive definite
+TEST(Codegen, UnrolledCholeskySolveMatchesDenseSolve) {
+  for (const char* name : {"double_pendulum", "rigid_body_3d", "drop_jump/compliant", "drop_jump/pin"}) {
+    std::string n = name;
+    std::string path = std::string(KANEGEN_SOURCE_DIR) + "/models/" +
+                       (n.find('/') == std::string::npos ? n + "/" + n + ".toml" : n + ".toml");
+    GeneratedModel g = generate_model(path);
+    auto lib = cli::compile_and_load(g.code, g.system.name);
+    Model m(lib->abi());
+    ASSERT_NE(m.abi().solve_mass_matrix, nullptr);
+    Data d(m);
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> U(-0.5, 0.5);
+    // both are backward stable: compare backward errors |M x - b| / (|M| |x| + |b|), which do not
+    // depend on the conditioning of M (the drop-jump models' M spans masses from 0.05 to 30 kg)
+    double worst = 0, worst_eigen = 0, worst_forward = 0;
+    auto backward = [](const Eigen::MatrixXd& A, const Eigen::VectorXd& x, const Eigen::VectorXd& b) {
+      return (A * x - b).cwiseAbs().maxCoeff() /
+             (A.cwiseAbs().maxCoeff() * x.cwiseAbs().maxCoeff() + b.cwiseAbs().maxCoeff());
+    };
+    for (int trial = 0; trial < 5; ++trial) {
+      std::vector<double> q(m.nq()), u(m.nu()), r(m.nr(), 0.0), p = m.default_parameters();
+      for (auto& x : q) x = U(rng);
+      for (auto& x : u) x = U(rng);
+      m.abi().mass_matrix_forcing(0, q.data(), u.data(), r.data(), p.data(), d.M.data(), d.F.data());
+      Eigen::MatrixXd M = d.M;
+      Eigen::VectorXd want = M.llt().solve(d.F), got = d.F;
+      ASSERT_EQ(m.abi().solve_mass_matrix(d.M.data(), got.data()), 0);
+      worst = std::max(worst, backward(M, got, d.F));
+      worst_eigen = std::max(worst_eigen, backward(M, want, d.F));
+      worst_forward = std::max(worst_forward, (got - want).cwiseAbs().maxCoeff() / want.cwiseAbs().maxCoeff());
+    }
+    std::printf("%s: backward error unrolled %.2e, Eigen LLT %.2e; largest difference of the solutions %.2e\n",
+                name, worst, worst_eigen, worst_forward);
+    EXPECT_LE(worst, 1e-15) << name;
+    // -I is not positive definite
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> bad =
+        -Eigen::MatrixXd::Identity(m.nu(), m.nu());
+    Eigen::VectorXd x = Eigen::VectorXd::Ones(m.nu());
+    EXPECT_EQ(m.abi().solve_mass_matrix(bad.data(), x.data()), 1) << name;
+  }
+}
+
 TEST(Codegen, PrintedCodeMatchesSymbolicEquations) {
   for (const char* name : {"pendulum", "double_pendulum", "mass_spring_damper", "rigid_body_3d"}) check_against_symbolic(name);
 }

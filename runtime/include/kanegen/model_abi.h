@@ -49,6 +49,10 @@ typedef struct kanegen_model_abi {
   /* y (ny) at (t, q, u, udot (nu), r, p) */
   void (*outputs)(double t, const double* q, const double* u, const double* udot,
                   const double* r, const double* p, double* y);
+  /* solve M x = b for x (nu), b given in x, by a Cholesky factorisation unrolled for this model's
+   * structural non-zeros (branch-induced sparsity); M (nu*nu) is read only. Returns 0, or 1 when
+   * M is not positive definite (x is then unspecified). May be null. */
+  int (*solve_mass_matrix)(const double* M, double* x);
 } kanegen_model_abi;
 
 /* every generated shared object exports this symbol, returning its static description */
