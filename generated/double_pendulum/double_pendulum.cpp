@@ -8,7 +8,7 @@
 //   r (0):
 //   p (5): m1 m2 l1 l2 g
 //   y (7): bob1_x bob1_y bob2_x bob2_y kinetic_energy gravity_energy energy
-// source hash: 1ecd1d88958b0f30
+// source hash: 5b1ea97c6685740d
 
 #include <cmath>
 
@@ -131,11 +131,13 @@ void outputs(double t, const double* kg_q, const double* kg_u, const double* kg_
   kg_y[3] = -z9;
   const double z10 = u1*l1*z2;
   const double z11 = z0*u1*l1;
-  const double z12 = m1*(z10*z10 + z11*z11) + ((z11 + z7*u2*l2)*(z11 + z7*u2*l2) + (z10 - z8*u2*l2)*(z10 - z8*u2*l2))*m2;
-  kg_y[4] = 0.5*z12;
-  const double z13 = z3*g*m1 + z9*g*m2;
-  kg_y[5] = -z13;
-  kg_y[6] = 0.5*(z12 - 2.0*z13);
+  const double z12 = z11 + z7*u2*l2;
+  const double z13 = z10 - z8*u2*l2;
+  const double z14 = m1*(z10*z10 + z11*z11) + (z12*z12 + z13*z13)*m2;
+  kg_y[4] = 0.5*z14;
+  const double z15 = z3*g*m1 + z9*g*m2;
+  kg_y[5] = -z15;
+  kg_y[6] = 0.5*(z14 - 2.0*z15);
 }
 
 const char* const q_names[] = {"q1", "q2"};
@@ -149,7 +151,7 @@ const double q_initial[] = {0.5, -0.29999999999999999};
 const double u_initial[] = {0, 0};
 
 const kanegen_model_abi model_abi = {
-    KANEGEN_MODEL_ABI_VERSION, "double_pendulum", "models/double_pendulum/double_pendulum.toml", "1ecd1d88958b0f30",
+    KANEGEN_MODEL_ABI_VERSION, "double_pendulum", "models/double_pendulum/double_pendulum.toml", "5b1ea97c6685740d",
     2, 2, 0, 5, 7,
     q_names, u_names, input_names, parameter_names, parameter_units, parameter_defaults, output_names,
     q_initial, u_initial, 0,

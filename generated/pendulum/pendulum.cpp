@@ -8,7 +8,7 @@
 //   r (0):
 //   p (3): m l g
 //   y (5): bob_x bob_y kinetic_energy gravity_energy energy
-// source hash: 16122d10f5db7afc
+// source hash: dac67b39204921ac
 
 #include <cmath>
 
@@ -39,7 +39,9 @@ void mass_matrix(double t, const double* kg_q, const double* kg_p, double* kg_M)
   const double q1 = kg_q[0];
   const double m = kg_p[0];
   const double l = kg_p[1];
-  kg_M[0] = (std::sin(q1)*l*std::sin(q1)*l + l*std::cos(q1)*l*std::cos(q1))*m;
+  const double z0 = std::sin(q1)*l;
+  const double z1 = l*std::cos(q1);
+  kg_M[0] = (z0*z0 + z1*z1)*m;
 }
 
 // qdot (nq) = G(q, u, t, p)
@@ -74,11 +76,13 @@ void outputs(double t, const double* kg_q, const double* kg_u, const double* kg_
   const double z1 = std::cos(q1);
   const double z2 = l*z1;
   kg_y[1] = -z2;
-  const double z3 = (u1*l*z1*u1*l*z1 + z0*u1*l*z0*u1*l)*m;
-  kg_y[2] = 0.5*z3;
-  const double z4 = g*z2*m;
-  kg_y[3] = -z4;
-  kg_y[4] = 0.5*(z3 - 2.0*z4);
+  const double z3 = u1*l*z1;
+  const double z4 = z0*u1*l;
+  const double z5 = (z3*z3 + z4*z4)*m;
+  kg_y[2] = 0.5*z5;
+  const double z6 = g*z2*m;
+  kg_y[3] = -z6;
+  kg_y[4] = 0.5*(z5 - 2.0*z6);
 }
 
 const char* const q_names[] = {"q1"};
@@ -92,7 +96,7 @@ const double q_initial[] = {0.5};
 const double u_initial[] = {0};
 
 const kanegen_model_abi model_abi = {
-    KANEGEN_MODEL_ABI_VERSION, "pendulum", "models/pendulum/pendulum.toml", "16122d10f5db7afc",
+    KANEGEN_MODEL_ABI_VERSION, "pendulum", "models/pendulum/pendulum.toml", "dac67b39204921ac",
     1, 1, 0, 3, 5,
     q_names, u_names, input_names, parameter_names, parameter_units, parameter_defaults, output_names,
     q_initial, u_initial, 0,

@@ -245,7 +245,10 @@ class Printer {
     if (uses_[v.node]++ > 0) return;
     const Node& n = g_.node(v.node);
     for (auto& [c, id] : n.terms) count(Value{c, id});
-    for (auto& [id, k] : n.factors) count(Value{1, id});
+    for (auto& [id, k] : n.factors) {
+      count(Value{1, id});
+      if (std::abs(k) >= 2) count(Value{1, id});  // printed k times: a temporary, not k copies
+    }
     if (n.kind == Kind::pow) {
       count(n.base);
       count(n.exponent);
