@@ -4,6 +4,7 @@ set(KANEGEN_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "reference m
 add_subdirectory(generator)
 add_subdirectory(runtime)
 add_subdirectory(models)
+add_subdirectory(cli)
 
 # examples against their stored output
 add_test(NAME example.double_pendulum
