@@ -3,6 +3,7 @@ add_library(kanegen_runtime
   src/model.cpp
   src/dynamics.cpp
   src/integrate.cpp
+  src/cvode_session.cpp
   src/loader.cpp
   src/csv.cpp
 )
@@ -20,6 +21,9 @@ add_subdirectory(signal)
 
 # biomechanical subroutines: torque generators, activation, passive torques, ground contact
 add_subdirectory(biomech)
+
+# the drop-jump simulation driver (thesis §7.4)
+add_subdirectory(simulate)
 
 install(TARGETS kanegen_runtime EXPORT kanegenTargets)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -4,13 +4,9 @@
 #include <exception>
 #include <stdexcept>
 
-#include <cvode/cvode.h>
 #include <fmt/format.h>
-#include <nvector/nvector_serial.h>
-#include <sundials/sundials_context.h>
-#include <sunlinsol/sunlinsol_dense.h>
-#include <sunmatrix/sunmatrix_dense.h>
 
+#include "kanegen/cvode_session.h"
 #include "kanegen/dynamics.h"
 
 namespace kanegen {
@@ -48,10 +44,6 @@ int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
   return 0;
 }
 
-void check(int flag, const char* what) {
-  if (flag < 0) throw std::runtime_error(fmt::format("CVODE: {} failed (flag {})", what, flag));
-}
-
 }  // namespace
 
 IntegrationStats integrate(const Model& model, const std::vector<double>& q0, const std::vector<double>& u0,
@@ -68,39 +60,12 @@ IntegrationStats integrate(const Model& model, const std::vector<double>& q0, co
   Data data(model);
   RhsContext ctx{&model, &data, &p, &inputs, std::vector<double>(model.nr(), 0.0), nullptr};
 
-  // sundials objects, freed on every path
-  struct Sundials {
-    SUNContext sun = nullptr;
-    N_Vector y = nullptr;
-    SUNMatrix A = nullptr;
-    SUNLinearSolver LS = nullptr;
-    void* mem = nullptr;
-    ~Sundials() {
-      if (mem) CVodeFree(&mem);
-      if (LS) SUNLinSolFree(LS);
-      if (A) SUNMatDestroy(A);
-      if (y) N_VDestroy(y);
-      if (sun) SUNContext_Free(&sun);
-    }
-  } s;
-  check(SUNContext_Create(nullptr, &s.sun), "SUNContext_Create");
-  s.y = N_VNew_Serial(n, s.sun);
-  if (!s.y) throw std::runtime_error("CVODE: cannot allocate the state vector");
-  double* y = N_VGetArrayPointer(s.y);
+  CvodeSession s(n);
+  double* y = s.y();
   for (int i = 0; i < nq; ++i) y[i] = q0[i];
   for (int i = 0; i < nu; ++i) y[nq + i] = u0[i];
-
-  s.mem = CVodeCreate(opt.method == IntegratorOptions::Method::bdf ? CV_BDF : CV_ADAMS, s.sun);
-  if (!s.mem) throw std::runtime_error("CVODE: CVodeCreate failed");
-  check(CVodeInit(s.mem, rhs, t0, s.y), "CVodeInit");
-  check(CVodeSetUserData(s.mem, &ctx), "CVodeSetUserData");
-  check(CVodeSStolerances(s.mem, opt.rtol, opt.atol), "CVodeSStolerances");
-  check(CVodeSetMaxNumSteps(s.mem, opt.max_steps), "CVodeSetMaxNumSteps");
-  if (opt.max_step > 0) check(CVodeSetMaxStep(s.mem, opt.max_step), "CVodeSetMaxStep");
-  s.A = SUNDenseMatrix(n, n, s.sun);
-  s.LS = SUNLinSol_Dense(s.y, s.A, s.sun);
-  if (!s.A || !s.LS) throw std::runtime_error("CVODE: cannot allocate the dense linear solver");
-  check(CVodeSetLinearSolver(s.mem, s.LS, s.A), "CVodeSetLinearSolver");
+  s.start(opt.method == IntegratorOptions::Method::bdf ? CV_BDF : CV_ADAMS, rhs, &ctx, t0, opt.rtol, opt.atol,
+          opt.max_steps, opt.max_step);
 
   IntegrationStats stats;
   stats.t_final = t0;
@@ -109,7 +74,7 @@ IntegrationStats integrate(const Model& model, const std::vector<double>& q0, co
   for (long k = 1; go; ++k) {
     double tout = std::min(t0 + k * dt_out, t_end);
     double t = t0;
-    int flag = CVode(s.mem, tout, s.y, &t, CV_NORMAL);
+    int flag = CVode(s.mem(), tout, s.vector(), &t, CV_NORMAL);
     if (flag < 0) {
       if (ctx.error) std::rethrow_exception(ctx.error);
       throw std::runtime_error(fmt::format("CVODE failed at t = {:.9g} (flag {}: {})", t, flag, CVodeGetReturnFlagName(flag)));
@@ -118,9 +83,9 @@ IntegrationStats integrate(const Model& model, const std::vector<double>& q0, co
     if (sample) go = sample(t, y, y + nq);
     if (tout >= t_end) break;
   }
-  CVodeGetNumSteps(s.mem, &stats.steps);
-  CVodeGetNumRhsEvals(s.mem, &stats.rhs_evaluations);
-  CVodeGetNumLinRhsEvals(s.mem, &stats.jacobian_rhs_evaluations);
+  CVodeGetNumSteps(s.mem(), &stats.steps);
+  CVodeGetNumRhsEvals(s.mem(), &stats.rhs_evaluations);
+  CVodeGetNumLinRhsEvals(s.mem(), &stats.jacobian_rhs_evaluations);
   return stats;
 }
 

@@ -1,2 +1,3 @@
 add_subdirectory(signal)
 add_subdirectory(biomech)
+add_subdirectory(simulate)

@@ -1,0 +1,41 @@
+// kanegen runtime: the SUNDIALS objects of one CVODE integration (context, state vector, dense
+// matrix and linear solver, integrator memory), created and checked together and freed together.
+#pragma once
+
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+namespace kanegen {
+
+// throws std::runtime_error "CVODE: <what> failed (flag f)" when flag < 0
+void cvode_check(int flag, const char* what);
+
+class CvodeSession {
+ public:
+  // a zeroed state of size n; fill y() before start()
+  explicit CvodeSession(int n);
+  ~CvodeSession();
+  CvodeSession(const CvodeSession&) = delete;
+  CvodeSession& operator=(const CvodeSession&) = delete;
+
+  double* y() { return N_VGetArrayPointer(y_); }
+  N_Vector vector() { return y_; }
+  void* mem() { return mem_; }
+
+  // CVODE with `lmm` (CV_BDF or CV_ADAMS), right-hand side f(t, y, ydot, user) from (t0, y()),
+  // scalar tolerances, a dense direct linear solver (finite-difference Jacobian)
+  void start(int lmm, CVRhsFn f, void* user, double t0, double rtol, double atol, long max_steps, double max_step);
+
+ private:
+  int n_;
+  SUNContext sun_ = nullptr;
+  N_Vector y_ = nullptr;
+  SUNMatrix A_ = nullptr;
+  SUNLinearSolver LS_ = nullptr;
+  void* mem_ = nullptr;
+};
+
+}  // namespace kanegen

@@ -1,0 +1,191 @@
+// kanegen simulate: the thesis drop-jump simulation driver (McErlain-Naylor 2017, §7.4, §7.5.4;
+// issue 4 item 6). docs/simulation.md describes the formulation and the event handling.
+//
+// State y = [q (nq); u (nu); theta_cc (n_gen, SEC formulation only)]. The right-hand side, per call:
+//   1. toe p1, MTP p3, heel p5 positions and velocities from the model's position/velocity outputs
+//      (model.abi().outputs with u' = 0: those outputs do not depend on u');
+//   2. ground forces per point from biomech::ground_contact_mcerlain_naylor2017 with the current
+//      anchors (anchors change only between CVODE segments, never inside the RHS);
+//   3. activation (t) -> generator torques (SEC or direct) + Riener & Edrich passive torques -> the
+//      joint-torque inputs rmtptq .. relbtq;
+//   4. forward_dynamics -> q', u'; theta_cc' from the SEC.
+// It never allocates or throws: 0 ok, 1 recoverable (singular M, non-finite value), -1 never used.
+//
+// Events: CVODE root finding on the three point heights (and on t - t_min) stops the integration
+// exactly at every touchdown / lift-off of each point; the anchor is set there and CVODE is
+// reinitialised (CVodeReInit). Take-off: the first time >= t_min (0.2 s) when toe, MTP and heel are
+// all above ground; flights before t_min continue and are counted (TakeoffTracker).
+#pragma once
+
+#include <array>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "kanegen/biomech/activation.h"
+#include "kanegen/biomech/contact.h"
+#include "kanegen/biomech/data.h"
+#include "kanegen/biomech/generators.h"
+#include "kanegen/biomech/passive.h"
+#include "kanegen/dynamics.h"
+#include "kanegen/model.h"
+
+namespace kanegen::simulate {
+
+constexpr int kToe = 0, kMtp = 1, kHeel = 2;  // contact point order (p1, p3, p5)
+
+// ---------------------------------------------------------------------------------------------
+// take-off detection (§7.4, §7.5.4), independent of the integrator so that it can be tested on a
+// synthetic trajectory. Feed it the contact state of the three points after each event / sample.
+class TakeoffTracker {
+ public:
+  explicit TakeoffTracker(double t_min = 0.2) : t_min_(t_min) {}
+  // t0 (s) and which points are in contact at t0
+  void start(double t0, const std::array<bool, 3>& in_contact);
+  // contact state just after time t (s, non-decreasing). Returns true when take-off happens at t:
+  // t >= t_min and no point in contact. Further calls after take-off return true and change nothing.
+  bool update(double t, const std::array<bool, 3>& in_contact);
+
+  bool taken_off() const { return taken_off_; }
+  double takeoff_time() const { return takeoff_time_; }            // s (NaN before take-off)
+  double flight_time_before_min() const { return flight_before_; } // s airborne before t_min
+  int flights_before_min() const { return flights_; }              // number of flights before t_min
+  double t_min() const { return t_min_; }
+
+ private:
+  double t_min_;
+  bool airborne_ = false, taken_off_ = false;
+  double flight_start_ = 0, flight_before_ = 0;
+  double takeoff_time_ = std::numeric_limits<double>::quiet_NaN();
+  int flights_ = 0;
+};
+
+// ---------------------------------------------------------------------------------------------
+// touchdown posture (models/drop_jump/data/touchdown.toml)
+struct TouchdownPosture {
+  double orientation = 1.4302;       // q3: lower trunk from the horizontal (rad), listing INPUT
+  double orientation_rate = -0.5252; // u3 (rad/s), listing INPUT
+  double com_vx = 0.6089;            // whole-body CoM velocity, anterior (m/s) (listing u1, read as CoM, §7.4)
+  double com_vy = -3.6818;           // vertical (m/s) (listing u2)
+  // anatomical joint angles (deg): Riener & Edrich conventions for hip/knee/ankle
+  double hip_flexion_deg = 30, knee_flexion_deg = 20, ankle_plantar_flexion_deg = 25;
+  double shoulder_flexion_deg = 20, elbow_flexion_deg = 30;
+  double toe_clearance_m = 0.003;    // toe height above the MTP (m): sets the MTP angle (MTP first contact)
+  // joint angular velocities in the same anatomical senses (deg/s)
+  double hip_flexion_rate_deg_s = 0, knee_flexion_rate_deg_s = 0, ankle_plantar_flexion_rate_deg_s = 0;
+  double shoulder_flexion_rate_deg_s = 0, elbow_flexion_rate_deg_s = 0, mtp_rate_deg_s = 0;
+  std::string source;                // file it was read from
+};
+TouchdownPosture load_touchdown(const std::string& path);  // throws std::runtime_error "file: what"
+
+// the model state at touchdown (§7.4): joint angles and rates from the posture, springs unstretched
+// with zero rate, toe at x = 0 and the MTP at height 0, toe/point velocities such that the CoM
+// velocity equals (com_vx, com_vy). Works for every drop-jump variant (coordinates looked up by name).
+struct ModelState { std::vector<double> q, u; };
+ModelState touchdown_state(const Model& model, const std::vector<double>& p, const TouchdownPosture& posture);
+
+// CoM height (m) of the standing posture (lower trunk vertical, sole flat on the ground at
+// thetarfoot, arms hanging): the reference of the thesis' jump height (§7.3.2)
+double standing_com_height(const Model& model, const std::vector<double>& p);
+
+// ---------------------------------------------------------------------------------------------
+struct DropJumpOptions {
+  bool torques = true;        // torque generators on (activation profiles)
+  // series-elastic formulation (15 theta_cc states). Default false: the direct formulation, which is
+  // what §5.4.8 assumes ("the contractile component velocity was equal to the joint angular
+  // velocity"); the SEC states become extremely stiff when a generator's torque-angle factor is
+  // clipped to 0 (capacity 1e-9: the gastrocnemius at the estimated touchdown posture), see docs.
+  bool sec = false;
+  bool passive = true;        // Riener & Edrich / Allen passive torques
+  bool contact = true;        // ground contact forces
+  double rtol = 1e-6, atol = 1e-8;  // CVODE BDF tolerances (atol applies to every state)
+  double max_step = 0;        // 0: no limit (s)
+  double dt_out = 1e-3;       // output interval (s)
+  double t_end = 1.0;         // hard stop (s) when no take-off
+  double takeoff_min_time = 0.2;  // §7.4
+  bool stop_at_takeoff = true;
+  double accel_window = 0.05; // peak accelerations over [0, accel_window] (Fig 7.40: first 50 ms)
+};
+
+struct DropJumpSetup {
+  biomech::GeneratorSet generators;
+  biomech::ActivationSet activations;
+  biomech::FootContactParams contact;
+  biomech::PassiveTorqueRienerEdrich1999 passive;
+  std::vector<double> p;      // model parameters (np)
+};
+
+// the right-hand side object (buffers sized once). Usable on its own (tests, Jacobians).
+class DropJumpRhs {
+ public:
+  DropJumpRhs(const Model& model, const DropJumpSetup& setup, const DropJumpOptions& options);
+  int size() const { return n_; }        // nq + nu (+ n_gen with SEC)
+  int n_sec() const { return nsec_; }
+  // y (size()) -> ydot (size()); 0 ok, 1 recoverable failure. noexcept, no allocation.
+  int evaluate(double t, const double* y, double* ydot) noexcept;
+  // heights of toe, MTP, heel (m) at y; g[3] = t - t_min. noexcept.
+  void point_heights(double t, const double* y, double* z) noexcept;
+  // point states at y (positions/velocities from the outputs)
+  void points(double t, const double* y, std::array<biomech::PointState, 3>& s) noexcept;
+  // inputs r (nr) computed by the last evaluate()
+  const std::vector<double>& inputs() const { return r_; }
+  const Data& data() const { return data_; }
+  std::array<biomech::ContactAnchor, 3>& anchors() { return anchors_; }
+  const std::vector<double>& activation() const { return act_; }
+  const std::vector<double>& generator_torques() const { return gen_torque_; }
+  // initial theta_cc (SEC) at (t, q, u) written into y[nq+nu ...]
+  void init_sec(double t, double* y) noexcept;
+  long evaluations() const { return evaluations_; }
+
+ private:
+  const Model& model_;
+  const DropJumpSetup& setup_;
+  DropJumpOptions opt_;
+  Data data_;
+  int nq_, nu_, n_, nsec_;
+  std::vector<double> r_, y_out_, zeros_, act_, gen_torque_, cc_rate_;
+  std::array<double, 6> jq_{}, ju_{}, tau_{};
+  std::array<int, 6> iq_{}, iu_{}, itau_{};
+  std::array<int, 3> ipx_{}, ipy_{}, ivx_{}, ivy_{}, iry_{}, irz_{};
+  std::array<biomech::ContactAnchor, 3> anchors_{};
+  long evaluations_ = 0;
+};
+
+// ---------------------------------------------------------------------------------------------
+struct DropJumpResult {
+  bool taken_off = false;
+  double contact_time_s = 0;          // take-off time (touchdown at t = 0)
+  double t_final = 0;
+  double takeoff_com_height_m = 0, takeoff_com_vx = 0, takeoff_com_vy = 0;
+  double standing_com_height_m = 0;
+  double jump_height_m = 0;           // CoM peak (take-off height + vy^2 / 2|g|) - standing CoM height
+  double peak_grf_vertical_N = 0, time_of_peak_grf_s = 0;
+  std::array<double, 3> max_compression_m{}, max_horizontal_slip_m{};
+  bool has_compliant_joints = false;  // ankle, knee, hip, mid-trunk, shoulder deformations present
+  // ankle, knee, hip, mid_trunk, shoulder, shank_wobble, thigh_wobble, trunk_wobble (m)
+  std::array<double, 8> max_deformation_m{};
+  // distal_shank, proximal_shank, distal_thigh, l5, c7 peak resultant acceleration, % of the MTP's
+  std::array<double, 5> peak_acceleration_pct_of_mtp{};
+  double flight_time_before_min_s = 0;
+  int flights_before_min = 0;
+  long rhs_evaluations = 0, steps = 0, events = 0;
+  double wall_time_s = 0;
+  double first_touchdown_s = 0;       // first time a point was in contact (0 for the thesis start)
+  std::vector<std::string> columns;   // time series (every dt_out, plus the take-off instant)
+  std::vector<std::vector<double>> rows;
+};
+
+// simulate from `initial` (q, u at t = 0). Throws std::runtime_error when CVODE fails.
+DropJumpResult simulate_drop_jump(const Model& model, const DropJumpSetup& setup, const ModelState& initial,
+                                  const DropJumpOptions& options = {});
+
+void write_csv(const DropJumpResult& result, const std::string& path);
+// the issue-4 item-7 summary.json (keys absent from the pin model omitted)
+std::string summary_json(const DropJumpResult& result);
+
+// Table 7.10 matched viscoelastic parameters of the model springs, set by name where the model has
+// them (the pin model lacks the joint springs)
+void set_table_7_10(const Model& model, std::vector<double>& p);
+
+}  // namespace kanegen::simulate

@@ -1,0 +1,408 @@
+// the drop-jump simulation driver: right-hand side, CVODE with contact events, take-off, outputs.
+#include "kanegen/simulate/drop_jump.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "kanegen/csv.h"
+#include "kanegen/cvode_session.h"
+
+namespace kanegen::simulate {
+namespace {
+
+constexpr const char* kJointQ[6] = {"q22", "q23", "q24", "q25", "q26", "q27"};
+constexpr const char* kJointU[6] = {"u22", "u23", "u24", "u25", "u26", "u27"};
+constexpr const char* kJointInput[6] = {"rmtptq", "ranktq", "rknetq", "rhiptq", "rshotq", "relbtq"};
+constexpr const char* kPoint[3] = {"1", "3", "5"};
+
+int need(int i, const std::string& what, const Model& m) {
+  if (i < 0) throw std::runtime_error(fmt::format("drop-jump driver: model '{}' has no {}", m.name(), what));
+  return i;
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+DropJumpRhs::DropJumpRhs(const Model& model, const DropJumpSetup& setup, const DropJumpOptions& options)
+    : model_(model), setup_(setup), opt_(options), data_(model) {
+  nq_ = model.nq();
+  nu_ = model.nu();
+  const int ngen = static_cast<int>(setup.generators.generators.size());
+  nsec_ = (opt_.torques && opt_.sec) ? ngen : 0;
+  n_ = nq_ + nu_ + nsec_;
+  if (setup.p.size() != static_cast<size_t>(model.np()))
+    throw std::invalid_argument(fmt::format("drop-jump driver: {} parameters, model '{}' needs {}", setup.p.size(),
+                                            model.name(), model.np()));
+  if (opt_.torques && setup.activations.profiles.size() != static_cast<size_t>(ngen))
+    throw std::invalid_argument("drop-jump driver: one activation profile per generator needed");
+  r_.assign(model.nr(), 0.0);
+  y_out_.assign(model.ny(), 0.0);
+  zeros_.assign(nu_, 0.0);
+  act_.assign(ngen, 0.0);
+  gen_torque_.assign(ngen, 0.0);
+  cc_rate_.assign(ngen, 0.0);
+  for (int j = 0; j < 6; ++j) {
+    iq_[j] = need(model.q_index(kJointQ[j]), std::string("coordinate ") + kJointQ[j], model);
+    iu_[j] = need(model.u_index(kJointU[j]), std::string("speed ") + kJointU[j], model);
+    itau_[j] = need(model.input_index(kJointInput[j]), std::string("input ") + kJointInput[j], model);
+  }
+  for (int i = 0; i < 3; ++i) {
+    const std::string n = kPoint[i];
+    ipx_[i] = need(model.output_index("pop" + n + "_x"), "output pop" + n + "_x", model);
+    ipy_[i] = need(model.output_index("pop" + n + "_y"), "output pop" + n + "_y", model);
+    ivx_[i] = need(model.output_index("vop" + n + "_x"), "output vop" + n + "_x", model);
+    ivy_[i] = need(model.output_index("vop" + n + "_y"), "output vop" + n + "_y", model);
+    iry_[i] = need(model.input_index("ry" + n), "input ry" + n, model);
+    irz_[i] = need(model.input_index("rz" + n), "input rz" + n, model);
+  }
+}
+
+void DropJumpRhs::points(double t, const double* y, std::array<biomech::PointState, 3>& s) noexcept {
+  // position and velocity outputs only: they do not depend on u' (zeros) or r
+  model_.abi().outputs(t, y, y + nq_, zeros_.data(), r_.data(), setup_.p.data(), y_out_.data());
+  for (int i = 0; i < 3; ++i) s[i] = {y_out_[ipx_[i]], y_out_[ipy_[i]], y_out_[ivx_[i]], y_out_[ivy_[i]]};
+}
+
+void DropJumpRhs::point_heights(double t, const double* y, double* z) noexcept {
+  std::array<biomech::PointState, 3> s;
+  points(t, y, s);
+  for (int i = 0; i < 3; ++i) z[i] = s[i].z;
+  z[3] = t - opt_.takeoff_min_time;
+}
+
+int DropJumpRhs::evaluate(double t, const double* y, double* ydot) noexcept {
+  ++evaluations_;
+  const double* q = y;
+  const double* u = y + nq_;
+  // 1-2. ground contact at toe, MTP, heel
+  std::array<biomech::PointState, 3> s;
+  points(t, y, s);
+  for (int i = 0; i < 3; ++i) {
+    biomech::ContactForce f;
+    if (opt_.contact) {
+      const biomech::ContactVertical& v = i == kHeel ? setup_.contact.heel : setup_.contact.toe_mtp;
+      f = biomech::ground_contact_mcerlain_naylor2017(v, setup_.contact.horizontal, setup_.contact.options, s[i],
+                                                      anchors_[i]);
+    }
+    r_[iry_[i]] = f.fy;
+    r_[irz_[i]] = f.fz;
+  }
+  // 3. joint torques: generators (activation x maximal torque, SEC or direct) + passive
+  for (int j = 0; j < 6; ++j) {
+    jq_[j] = q[iq_[j]];
+    ju_[j] = u[iu_[j]];
+    tau_[j] = 0;
+  }
+  if (opt_.torques) {
+    biomech::activation_levels(setup_.activations.profiles, t, act_.data());
+    if (nsec_ > 0)
+      biomech::net_joint_torques_sec(setup_.generators, act_.data(), jq_.data(), ju_.data(), y + nq_ + nu_,
+                                     tau_.data(), cc_rate_.data(), gen_torque_.data());
+    else
+      biomech::net_joint_torques_direct(setup_.generators, act_.data(), jq_.data(), ju_.data(), tau_.data(),
+                                        gen_torque_.data());
+  }
+  if (opt_.passive) setup_.passive.add_joint_torques(jq_.data(), tau_.data());
+  for (int j = 0; j < 6; ++j) r_[itau_[j]] = tau_[j];
+  // 4. forward dynamics
+  if (!forward_dynamics(model_, data_, t, q, u, r_.data(), setup_.p.data())) return 1;
+  for (int i = 0; i < nq_; ++i) ydot[i] = data_.qdot[i];
+  for (int i = 0; i < nu_; ++i) ydot[nq_ + i] = data_.udot[i];
+  for (int i = 0; i < nsec_; ++i) ydot[nq_ + nu_ + i] = cc_rate_[i];
+  for (int i = 0; i < n_; ++i)
+    if (!std::isfinite(ydot[i])) return 1;
+  return 0;
+}
+
+void DropJumpRhs::init_sec(double t, double* y) noexcept {
+  if (nsec_ == 0) return;
+  for (int j = 0; j < 6; ++j) {
+    jq_[j] = y[iq_[j]];
+    ju_[j] = y[nq_ + iu_[j]];
+  }
+  biomech::activation_levels(setup_.activations.profiles, t, act_.data());
+  biomech::sec_initial_theta_cc(setup_.generators, act_.data(), jq_.data(), ju_.data(), y + nq_ + nu_);
+}
+
+// ---------------------------------------------------------------------------------------------
+namespace {
+
+struct CvodeUser {
+  DropJumpRhs* rhs;
+  long calls = 0;
+};
+
+int cv_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
+  auto* c = static_cast<CvodeUser*>(user);
+  ++c->calls;
+  return c->rhs->evaluate(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+}
+
+int cv_root(sunrealtype t, N_Vector y, sunrealtype* g, void* user) {
+  static_cast<CvodeUser*>(user)->rhs->point_heights(t, N_VGetArrayPointer(y), g);
+  return 0;
+}
+
+// output columns (index into the model outputs, or a derived quantity)
+struct Recorder {
+  const Model& m;
+  std::vector<std::string> names;
+  std::vector<int> out;  // model output index per column (-1: derived / missing)
+  int i_grfz = -1, i_cy = -1, i_cvy = -1, i_cx = -1;
+  std::array<int, 6> i_acc{};
+  std::array<int, 11> i_str{};  // stretch1..10, stretch_mt
+  explicit Recorder(const Model& model) : m(model) {
+    const char* cols[] = {"GRFy", "GRFz", "CoP", "ACA", "AEC", "AGE", "AIG", "ALJ", "ARL", "orientation", "poCM_x",
+                          "poCM_y", "vocm_x", "vocm_y", "aop29", "aop30", "aop31", "aop32", "aop33", "aop34",
+                          "stretch7", "stretch8", "stretch9", "stretch_mt", "stretch10", "stretch1", "stretch2",
+                          "stretch3", "stretch4", "stretch5", "stretch6", "KECM", "PECM", "PEsT", "TENERGY"};
+    const char* label[] = {"grf_y_N", "grf_z_N", "cop_x_m", "mtp_rad", "ankle_rad", "knee_rad", "hip_rad",
+                           "shoulder_rad", "elbow_rad", "orientation_rad", "com_x_m", "com_y_m", "com_vx_m_s",
+                           "com_vy_m_s", "acc_mtp_m_s2", "acc_distal_shank_m_s2", "acc_proximal_shank_m_s2",
+                           "acc_distal_thigh_m_s2", "acc_l5_m_s2", "acc_c7_m_s2", "def_ankle_m", "def_knee_m",
+                           "def_hip_m", "def_mid_trunk_m", "def_shoulder_m", "wob_shank_distal_m",
+                           "wob_shank_proximal_m", "wob_thigh_distal_m", "wob_thigh_proximal_m",
+                           "wob_trunk_proximal_m", "wob_trunk_distal_m", "ke_J", "pe_gravity_J", "pe_springs_J",
+                           "energy_total_J"};
+    names.push_back("time_s");
+    out.push_back(-1);
+    for (size_t k = 0; k < sizeof(cols) / sizeof(cols[0]); ++k) {
+      names.push_back(label[k]);
+      out.push_back(m.output_index(cols[k]));
+    }
+    for (const char* n : {"torque_mtp_Nm", "torque_ankle_Nm", "torque_knee_Nm", "torque_hip_Nm", "torque_shoulder_Nm",
+                          "torque_elbow_Nm", "compression_toe_m", "compression_mtp_m", "compression_heel_m",
+                          "slip_toe_m", "slip_mtp_m", "slip_heel_m"}) {
+      names.push_back(n);
+      out.push_back(-1);
+    }
+    i_grfz = m.output_index("GRFz");
+    i_cx = m.output_index("poCM_x");
+    i_cy = m.output_index("poCM_y");
+    i_cvy = m.output_index("vocm_y");
+    for (int k = 0; k < 6; ++k) i_acc[k] = m.output_index(fmt::format("aop{}", 29 + k));
+    for (int k = 0; k < 10; ++k) i_str[k] = m.output_index(fmt::format("stretch{}", k + 1));
+    i_str[10] = m.output_index("stretch_mt");
+  }
+};
+
+double at(const Eigen::VectorXd& y, int i) { return i >= 0 ? y[i] : std::numeric_limits<double>::quiet_NaN(); }
+
+}  // namespace
+
+DropJumpResult simulate_drop_jump(const Model& model, const DropJumpSetup& setup, const ModelState& initial,
+                                  const DropJumpOptions& opt) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  if (initial.q.size() != static_cast<size_t>(model.nq()) || initial.u.size() != static_cast<size_t>(model.nu()))
+    throw std::invalid_argument("simulate_drop_jump: wrong initial state size");
+  DropJumpRhs rhs(model, setup, opt);
+  CvodeUser user{&rhs};
+  const int nq = model.nq(), nu = model.nu(), n = rhs.size();
+
+  CvodeSession s(n);
+  double* y = s.y();
+  std::copy(initial.q.begin(), initial.q.end(), y);
+  std::copy(initial.u.begin(), initial.u.end(), y + nq);
+  rhs.init_sec(0.0, y);
+  s.start(CV_BDF, cv_rhs, &user, 0.0, opt.rtol, opt.atol, 200000, opt.max_step);
+  cvode_check(CVodeRootInit(s.mem(), 4, cv_root), "CVodeRootInit");
+
+  DropJumpResult res;
+  Recorder rec(model);
+  res.columns = rec.names;
+  res.has_compliant_joints = model.q_index("q13") >= 0;
+  res.standing_com_height_m = standing_com_height(model, setup.p);
+  const int ig = model.parameter_index("g");
+  const double gabs = ig >= 0 ? std::fabs(setup.p[ig]) : 9.81;
+
+  // contact state and anchors at touchdown
+  std::array<biomech::PointState, 3> ps;
+  std::array<bool, 3> contact{};
+  rhs.points(0.0, y, ps);
+  for (int i = 0; i < 3; ++i) {
+    contact[i] = ps[i].z < 0 || (ps[i].z <= 1e-12 && ps[i].zdot < 0);
+    if (contact[i]) rhs.anchors()[i] = {true, ps[i].y};
+  }
+  TakeoffTracker tracker(opt.takeoff_min_time);
+  tracker.start(0.0, contact);
+  res.first_touchdown_s = (contact[0] || contact[1] || contact[2]) ? 0.0 : std::numeric_limits<double>::quiet_NaN();
+
+  std::vector<double> ydot(n), row(rec.names.size());
+  double peak_acc[6] = {0, 0, 0, 0, 0, 0};
+  const bool reanchor = setup.contact.reanchor_each_touch;
+  Eigen::VectorXd yo(model.ny());
+
+  // statistics (and a CSV row when `write`) at an accepted state
+  auto observe = [&](double t, bool write) {
+    rhs.evaluate(t, y, ydot.data());  // inputs and u' at this state
+    const Data& d = rhs.data();
+    model.abi().outputs(t, y, y + nq, d.udot.data(), rhs.inputs().data(), setup.p.data(), yo.data());
+    rhs.points(t, y, ps);
+    const double grfz = at(yo, rec.i_grfz);
+    if (grfz > res.peak_grf_vertical_N) {
+      res.peak_grf_vertical_N = grfz;
+      res.time_of_peak_grf_s = t;
+    }
+    std::array<double, 3> slip{};
+    for (int i = 0; i < 3; ++i) {
+      res.max_compression_m[i] = std::max(res.max_compression_m[i], -ps[i].z);
+      if (rhs.anchors()[i].touched && ps[i].z < 0) {
+        slip[i] = ps[i].y - rhs.anchors()[i].y0;
+        res.max_horizontal_slip_m[i] = std::max(res.max_horizontal_slip_m[i], std::fabs(slip[i]));
+      }
+    }
+    const int defs[8][2] = {{6, -1}, {7, -1}, {8, -1}, {10, -1}, {9, -1}, {0, 1}, {2, 3}, {4, 5}};
+    for (int k = 0; k < 8; ++k) {
+      double v = at(yo, rec.i_str[defs[k][0]]);
+      if (defs[k][1] >= 0) v = std::max(v, at(yo, rec.i_str[defs[k][1]]));
+      if (std::isfinite(v)) res.max_deformation_m[k] = std::max(res.max_deformation_m[k], v);
+    }
+    if (t <= opt.accel_window + 1e-12)
+      for (int k = 0; k < 6; ++k) peak_acc[k] = std::max(peak_acc[k], at(yo, rec.i_acc[k]));
+    if (!write) return;
+    row[0] = t;
+    for (size_t c = 1; c < rec.out.size(); ++c) row[c] = rec.out[c] >= 0 ? yo[rec.out[c]] : 0.0;
+    const size_t base = rec.names.size() - 6;
+    for (int j = 0; j < 6; ++j) row[base - 6 + j] = rhs.inputs()[model.input_index(kJointInput[j])];
+    for (int i = 0; i < 3; ++i) {
+      row[base + i] = std::max(0.0, -ps[i].z);
+      row[base + 3 + i] = slip[i];
+    }
+    res.rows.push_back(row);
+  };
+  auto takeoff = [&](double t) {
+    rhs.evaluate(t, y, ydot.data());
+    model.abi().outputs(t, y, y + nq, rhs.data().udot.data(), rhs.inputs().data(), setup.p.data(), yo.data());
+    res.taken_off = true;
+    res.contact_time_s = t;
+    res.takeoff_com_height_m = at(yo, rec.i_cy);
+    res.takeoff_com_vx = at(yo, rec.i_cx >= 0 ? model.output_index("vocm_x") : -1);
+    res.takeoff_com_vy = at(yo, rec.i_cvy);
+    const double vy = res.takeoff_com_vy;
+    res.jump_height_m = res.takeoff_com_height_m + (vy > 0 ? vy * vy / (2 * gabs) : 0.0) - res.standing_com_height_m;
+  };
+
+  observe(0.0, true);
+  long steps_acc = 0;
+  double t = 0;
+  bool done = false;
+  for (long k = 1; !done; ++k) {
+    const double tout = std::min(k * opt.dt_out, opt.t_end);
+    for (;;) {
+      const int flag = CVode(s.mem(), tout, s.vector(), &t, CV_NORMAL);
+      if (flag < 0)
+        throw std::runtime_error(
+            fmt::format("CVODE failed at t = {:.9g} (flag {}: {})", t, flag, CVodeGetReturnFlagName(flag)));
+      if (flag != CV_ROOT_RETURN) break;
+      // an event: a point touched down or lifted off, or t reached t_min
+      ++res.events;
+      int found[4] = {0, 0, 0, 0};
+      CVodeGetRootInfo(s.mem(), found);
+      rhs.points(t, y, ps);
+      for (int i = 0; i < 3; ++i) {
+        if (found[i] < 0) {  // height decreasing through 0: touchdown
+          contact[i] = true;
+          if (!rhs.anchors()[i].touched || reanchor) rhs.anchors()[i] = {true, ps[i].y};
+          if (!std::isfinite(res.first_touchdown_s)) res.first_touchdown_s = t;
+        } else if (found[i] > 0) {
+          contact[i] = false;  // lift-off (the anchor stays unless reanchor_each_touch)
+        }
+      }
+      observe(t, false);
+      if (tracker.update(t, contact) && opt.stop_at_takeoff) {
+        takeoff(t);
+        observe(t, true);
+        done = true;
+        break;
+      }
+      long nst = 0;
+      CVodeGetNumSteps(s.mem(), &nst);
+      steps_acc += nst;
+      cvode_check(CVodeReInit(s.mem(), t, s.vector()), "CVodeReInit");
+      if (tout - t <= 1e-12 * std::max(1.0, std::fabs(t))) break;  // the event is at the output time
+    }
+    if (done) break;
+    // output time: refresh the contact state where a root was missed (|z| clear of 0)
+    rhs.points(t, y, ps);
+    for (int i = 0; i < 3; ++i) {
+      if (ps[i].z < -1e-9 && !contact[i]) {
+        contact[i] = true;
+        if (!rhs.anchors()[i].touched || reanchor) rhs.anchors()[i] = {true, ps[i].y};
+      } else if (ps[i].z > 1e-9) {
+        contact[i] = false;
+      }
+    }
+    observe(t, true);
+    if (tracker.update(t, contact) && opt.stop_at_takeoff) {
+      takeoff(t);
+      break;
+    }
+    if (tout >= opt.t_end) break;
+  }
+  long nst = 0;
+  CVodeGetNumSteps(s.mem(), &nst);
+  res.steps = steps_acc + nst;
+  res.t_final = t;
+  res.rhs_evaluations = user.calls;
+  res.flight_time_before_min_s = tracker.flight_time_before_min();
+  res.flights_before_min = tracker.flights_before_min();
+  for (int k = 0; k < 5; ++k) res.peak_acceleration_pct_of_mtp[k] = peak_acc[0] > 0 ? 100 * peak_acc[k + 1] / peak_acc[0] : 0;
+  res.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return res;
+}
+
+void write_csv(const DropJumpResult& r, const std::string& path) {
+  CsvWriter w(path, r.columns);
+  for (const auto& row : r.rows) w.row(row);
+  w.close();
+}
+
+std::string summary_json(const DropJumpResult& r) {
+  auto num = [](double x) { return std::isfinite(x) ? fmt::format("{:.6g}", x) : std::string("null"); };
+  auto three = [&](const std::array<double, 3>& v) {
+    return fmt::format("{{\"toe\": {}, \"mtp\": {}, \"heel\": {}}}", num(v[0]), num(v[1]), num(v[2]));
+  };
+  std::string s = "{\n";
+  s += fmt::format("  \"contact_time_s\": {},\n", r.taken_off ? num(r.contact_time_s) : "null");
+  s += fmt::format("  \"jump_height_m\": {},\n", r.taken_off ? num(r.jump_height_m) : "null");
+  s += fmt::format("  \"peak_grf_vertical_N\": {},\n", num(r.peak_grf_vertical_N));
+  s += fmt::format("  \"time_of_peak_grf_s\": {},\n", num(r.time_of_peak_grf_s));
+  s += fmt::format("  \"max_compression_m\": {},\n", three(r.max_compression_m));
+  s += fmt::format("  \"max_horizontal_slip_m\": {},\n", three(r.max_horizontal_slip_m));
+  const auto& d = r.max_deformation_m;
+  s += "  \"max_deformation_m\": {";
+  if (r.has_compliant_joints)
+    s += fmt::format("\"ankle\": {}, \"knee\": {}, \"hip\": {}, \"mid_trunk\": {}, \"shoulder\": {}, ", num(d[0]),
+                     num(d[1]), num(d[2]), num(d[3]), num(d[4]));
+  s += fmt::format("\"shank_wobble\": {}, \"thigh_wobble\": {}, \"trunk_wobble\": {}}},\n", num(d[5]), num(d[6]),
+                   num(d[7]));
+  const auto& a = r.peak_acceleration_pct_of_mtp;
+  s += fmt::format(
+      "  \"peak_acceleration_pct_of_mtp\": {{\"distal_shank\": {}, \"proximal_shank\": {}, \"distal_thigh\": {}, "
+      "\"l5\": {}, \"c7\": {}}},\n",
+      num(a[0]), num(a[1]), num(a[2]), num(a[3]), num(a[4]));
+  s += fmt::format("  \"rhs_evaluations\": {},\n", r.rhs_evaluations);
+  s += fmt::format("  \"wall_time_s\": {}\n}}\n", num(r.wall_time_s));
+  return s;
+}
+
+void set_table_7_10(const Model& m, std::vector<double>& p) {
+  static const std::pair<const char*, double> values[] = {
+      {"ks6", 1.6e7}, {"kd6", 3505},  {"ks7", 6.7e5},   {"kd7", 5881},  {"ks8", 1.3e6},  {"kd8", 5214},
+      {"ks9", 5.6e8}, {"kd9", 1.0e4}, {"ks11", 2.6e10}, {"kd11", 2001}, {"ks13", 6.5e9}, {"kd13", 3239},
+      {"ks15", 4.9e7}, {"kd15", 3622}, {"ks16", 9.1e8}, {"kd16", 5093},
+      // ground (unused by the equations; the runtime reads ground_contact.toml) kept consistent
+      {"ksy1", 19}, {"ksy2", 3623}, {"kdy1", 1.1e5}, {"ks1", 2.9e4}, {"ks17", 1.7e5}, {"kd1", 3.8e6},
+      {"ks2", 1.0e5}, {"ks3", 9.4e5}, {"kd2", 3.4e5}};
+  for (const auto& [n, v] : values) {
+    const int i = m.parameter_index(n);
+    if (i >= 0) p[i] = v;
+  }
+}
+
+}  // namespace kanegen::simulate

@@ -1,0 +1,199 @@
+// The drop-jump simulation driver (runtime/simulate): take-off logic on a synthetic trajectory,
+// contact forces off above ground, the RHS against forward_dynamics with its own inputs, and energy
+// conservation in flight with torques and damping off (until the first contact).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "drop_jump_compliant.h"
+#include "drop_jump_pin.h"
+#include "kanegen/biomech/data.h"
+#include "kanegen/simulate/drop_jump.h"
+
+namespace kanegen::simulate {
+namespace {
+
+const std::string kData = KANEGEN_DROP_JUMP_DATA;
+
+DropJumpSetup thesis_setup(const Model& m) {
+  DropJumpSetup s;
+  s.generators = biomech::load_torque_generators(kData + "/torque_generators.toml");
+  s.activations = biomech::load_activations(kData + "/activation_appendix5.toml", s.generators);
+  s.contact = biomech::load_ground_contact(kData + "/ground_contact.toml");
+  s.p = m.default_parameters();
+  set_table_7_10(m, s.p);
+  return s;
+}
+
+ModelState thesis_state(const Model& m, const DropJumpSetup& s, double lift) {
+  ModelState st = touchdown_state(m, s.p, load_touchdown(kData + "/touchdown.toml"));
+  st.q[m.q_index("q2")] += lift;
+  return st;
+}
+
+// contact flags of a synthetic trajectory: z(t) for each point, sampled every 1 ms
+TEST(Takeoff, SyntheticTrajectory) {
+  // contact 0-50 ms, a 20 ms flight, contact to 0.312 s with the heel lifting at 0.25 s, then flight
+  auto z = [](int i, double t) {
+    if (t >= 0.050 && t < 0.070) return 0.01;
+    if (i == kHeel && t >= 0.25) return 0.02;
+    if (t >= 0.312) return 0.01;
+    return -0.005;
+  };
+  TakeoffTracker tr(0.2);
+  tr.start(0.0, {true, true, true});
+  double t_off = -1;
+  for (int k = 1; k <= 600 && t_off < 0; ++k) {
+    const double t = k * 1e-3;
+    const std::array<bool, 3> c{z(0, t) <= 0, z(1, t) <= 0, z(2, t) <= 0};
+    if (tr.update(t, c)) t_off = t;
+  }
+  EXPECT_NEAR(t_off, 0.312, 1e-12);
+  EXPECT_NEAR(tr.takeoff_time(), 0.312, 1e-12);
+  EXPECT_EQ(tr.flights_before_min(), 1);
+  EXPECT_NEAR(tr.flight_time_before_min(), 0.020, 1e-12);
+  // further updates change nothing
+  EXPECT_TRUE(tr.update(0.4, {true, true, true}));
+  EXPECT_NEAR(tr.takeoff_time(), 0.312, 1e-12);
+}
+
+TEST(Takeoff, FlightAcrossMinimumTimeEndsAtMinimumTime) {
+  TakeoffTracker tr(0.2);
+  tr.start(0.0, {false, true, false});
+  EXPECT_FALSE(tr.update(0.1, {false, false, true}));
+  EXPECT_FALSE(tr.update(0.19, {false, false, false}));  // flight before 0.2: continues
+  EXPECT_FALSE(tr.taken_off());
+  EXPECT_TRUE(tr.update(0.2, {false, false, false}));    // still airborne at 0.2: take-off
+  EXPECT_NEAR(tr.takeoff_time(), 0.2, 1e-15);
+  EXPECT_NEAR(tr.flight_time_before_min(), 0.01, 1e-12);
+  EXPECT_EQ(tr.flights_before_min(), 1);
+}
+
+TEST(DropJumpRhs, ContactForcesZeroAboveGround) {
+  Model m(kanegen_model_drop_jump_compliant());
+  DropJumpSetup s = thesis_setup(m);
+  DropJumpRhs rhs(m, s, DropJumpOptions{});
+  for (double lift : {1e-4, 0.01, 0.2}) {
+    ModelState st = thesis_state(m, s, lift);
+    std::vector<double> y(rhs.size()), yd(rhs.size());
+    std::copy(st.q.begin(), st.q.end(), y.begin());
+    std::copy(st.u.begin(), st.u.end(), y.begin() + m.nq());
+    rhs.init_sec(0, y.data());
+    ASSERT_EQ(rhs.evaluate(0, y.data(), yd.data()), 0);
+    for (const char* n : {"ry1", "rz1", "ry3", "rz3", "ry5", "rz5"}) EXPECT_EQ(rhs.inputs()[m.input_index(n)], 0.0) << n;
+  }
+  // and pushing back: MTP 3 mm below ground
+  ModelState st = thesis_state(m, s, -0.003);
+  std::vector<double> y(rhs.size()), yd(rhs.size());
+  std::copy(st.q.begin(), st.q.end(), y.begin());
+  std::copy(st.u.begin(), st.u.end(), y.begin() + m.nq());
+  rhs.init_sec(0, y.data());
+  ASSERT_EQ(rhs.evaluate(0, y.data(), yd.data()), 0);
+  EXPECT_GT(rhs.inputs()[m.input_index("rz3")], 0.0);
+  EXPECT_EQ(rhs.inputs()[m.input_index("rz5")], 0.0);  // heel above ground
+}
+
+void expect_rhs_is_forward_dynamics(const kanegen_model_abi* abi, bool sec) {
+  Model m(abi);
+  DropJumpSetup s = thesis_setup(m);
+  DropJumpOptions opt;
+  opt.sec = sec;
+  DropJumpRhs rhs(m, s, opt);
+  ModelState st = thesis_state(m, s, -0.004);  // in contact: ground forces, torques, passive all nonzero
+  std::vector<double> y(rhs.size()), yd(rhs.size());
+  std::copy(st.q.begin(), st.q.end(), y.begin());
+  std::copy(st.u.begin(), st.u.end(), y.begin() + m.nq());
+  rhs.init_sec(0.01, y.data());
+  ASSERT_EQ(rhs.evaluate(0.01, y.data(), yd.data()), 0);
+  const std::vector<double> r = rhs.inputs();
+  EXPECT_NE(r[m.input_index("rz3")], 0.0);
+  EXPECT_NE(r[m.input_index("rknetq")], 0.0);
+  Data d(m);
+  ASSERT_TRUE(forward_dynamics(m, d, 0.01, st.q.data(), st.u.data(), r.data(), s.p.data()));
+  for (int i = 0; i < m.nq(); ++i) EXPECT_EQ(yd[i], d.qdot[i]) << i;
+  for (int i = 0; i < m.nu(); ++i) EXPECT_EQ(yd[m.nq() + i], d.udot[i]) << i;
+  if (sec) {
+    // at the SEC touchdown state the SEC torques equal the direct ones
+    DropJumpOptions od = opt;
+    od.sec = false;
+    DropJumpRhs direct(m, s, od);
+    std::vector<double> y2(direct.size()), yd2(direct.size());
+    std::copy(y.begin(), y.begin() + direct.size(), y2.begin());
+    ASSERT_EQ(direct.evaluate(0.01, y2.data(), yd2.data()), 0);
+    for (const char* n : {"rmtptq", "ranktq", "rknetq", "rhiptq", "rshotq", "relbtq"})
+      EXPECT_NEAR(direct.inputs()[m.input_index(n)], r[m.input_index(n)], 1e-6 * (1 + std::fabs(r[m.input_index(n)]))) << n;
+  }
+}
+
+TEST(DropJumpRhs, EqualsForwardDynamicsWithItsInputsCompliantSec) { expect_rhs_is_forward_dynamics(kanegen_model_drop_jump_compliant(), true); }
+TEST(DropJumpRhs, EqualsForwardDynamicsWithItsInputsPinDirect) { expect_rhs_is_forward_dynamics(kanegen_model_drop_jump_pin(), false); }
+
+void expect_energy_conserved_until_contact(const kanegen_model_abi* abi) {
+  Model m(abi);
+  DropJumpSetup s = thesis_setup(m);
+  for (const char* n : {"kd6", "kd7", "kd8", "kd9", "kd11", "kd13", "kd15", "kd16"}) {
+    const int i = m.parameter_index(n);
+    if (i >= 0) s.p[i] = 0;
+  }
+  DropJumpOptions opt;
+  opt.torques = false;
+  opt.passive = false;
+  opt.rtol = 1e-10;
+  opt.atol = 1e-12;
+  opt.t_end = 0.3;
+  opt.stop_at_takeoff = false;
+  ModelState st = thesis_state(m, s, 0.25);  // 25 cm above ground, falling at 3.7 m/s
+  // give the springs something to do
+  for (const char* n : {"u7", "u9", "u11", "u19", "u26"}) {
+    const int i = m.u_index(n);
+    if (i >= 0) st.u[i] = 0.5;
+  }
+  const DropJumpResult r = simulate_drop_jump(m, s, st, opt);
+  ASSERT_TRUE(std::isfinite(r.first_touchdown_s));
+  EXPECT_GT(r.first_touchdown_s, 0.04);
+  EXPECT_LT(r.first_touchdown_s, 0.1);
+  int ie = -1, ik = -1;
+  for (size_t c = 0; c < r.columns.size(); ++c) {
+    if (r.columns[c] == "energy_total_J") ie = static_cast<int>(c);
+    if (r.columns[c] == "ke_J") ik = static_cast<int>(c);
+  }
+  ASSERT_GE(ie, 0);
+  const double e0 = r.rows.front()[ie], ke0 = r.rows.front()[ik];
+  double drift = 0;
+  int n = 0;
+  for (const auto& row : r.rows) {
+    if (row[0] >= r.first_touchdown_s) break;
+    drift = std::max(drift, std::fabs(row[ie] - e0));
+    ++n;
+  }
+  EXPECT_GT(n, 30);
+  std::printf("%s: energy drift %.3e J (KE %.1f J) over %d ms of flight, touchdown at %.4f s\n", m.name().c_str(),
+              drift, ke0, n, r.first_touchdown_s);
+  EXPECT_LT(drift, 1e-6 * ke0);
+  // all grf zero in flight
+  int ig = -1;
+  for (size_t c = 0; c < r.columns.size(); ++c)
+    if (r.columns[c] == "grf_z_N") ig = static_cast<int>(c);
+  for (const auto& row : r.rows)
+    if (row[0] < r.first_touchdown_s) EXPECT_EQ(row[ig], 0.0);
+}
+
+TEST(DropJump, EnergyConservedInFlightCompliant) { expect_energy_conserved_until_contact(kanegen_model_drop_jump_compliant()); }
+TEST(DropJump, EnergyConservedInFlightPin) { expect_energy_conserved_until_contact(kanegen_model_drop_jump_pin()); }
+
+// the thesis run itself: physics checks only (not the thesis numbers)
+TEST(DropJump, ThesisRunTakesOff) {
+  Model m(kanegen_model_drop_jump_compliant());
+  DropJumpSetup s = thesis_setup(m);
+  const DropJumpResult r = simulate_drop_jump(m, s, thesis_state(m, s, 0.0));
+  ASSERT_TRUE(r.taken_off);
+  EXPECT_GE(r.contact_time_s, 0.2);
+  EXPECT_GT(r.peak_grf_vertical_N, 700.0);  // more than body weight
+  EXPECT_FALSE(r.rows.empty());
+  EXPECT_NEAR(r.rows[1][0] - r.rows[0][0], 1e-3, 1e-12);
+}
+
+}  // namespace
+}  // namespace kanegen::simulate
