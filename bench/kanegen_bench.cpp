@@ -12,7 +12,11 @@
 
 #include <fmt/format.h>
 
+#include "drop_jump_compliant.h"
+#include "drop_jump_pin.h"
 #include "jit.h"
+#include "kanegen/biomech/data.h"
+#include "kanegen/simulate/drop_jump.h"
 #include "kanegen/dynamics.h"
 #include "kanegen/gen/pipeline.h"
 #include "reference/chain_models.h"
@@ -25,17 +29,20 @@ using clock_type = std::chrono::steady_clock;
 struct Case {
   std::string name;
   int dof = 0;
+  double sim_ms = -1;           // whole simulations (drop jump) only
+  long sim_rhs_evaluations = 0;
   double derive_emit_s = 0, derive_s = 0, emit_s = 0, compile_s = 0;
   double rhs_ns = 0, mf_ns = 0;
   size_t operations = 0, intermediates = 0;
 };
 
-// best of `repeats` generations (the first one also warms GiNaC's caches)
-Case measure(const std::string& name, const std::string& toml, int repeats) {
+// best of `repeats` generations (the first one also warms GiNaC's caches); the model is the text
+// `toml`, or the file `path` when toml is empty
+Case measure(const std::string& name, const std::string& toml, int repeats, const std::string& path = "") {
   using namespace kanegen;
   Case c;
   c.name = name;
-  gen::ModelSpec spec = gen::load_model_spec_from_string(toml, name + ".toml");
+  gen::ModelSpec spec = toml.empty() ? gen::load_model_spec(path) : gen::load_model_spec_from_string(toml, name + ".toml");
   gen::GeneratedModel g;
   double best = 1e300;
   for (int i = 0; i < repeats; ++i) {
@@ -99,6 +106,31 @@ Case measure(const std::string& name, const std::string& toml, int repeats) {
   return c;
 }
 
+// one whole drop-jump simulation (touchdown to take-off), best of `repeats`
+Case measure_simulation(const std::string& name, const kanegen::Model& m, int repeats) {
+  using namespace kanegen;
+  const std::string data = std::string(KANEGEN_SOURCE_DIR) + "/models/drop_jump/data/";
+  simulate::DropJumpSetup setup;
+  setup.generators = biomech::load_torque_generators(data + "torque_generators.toml");
+  setup.activations = biomech::load_activations(data + "activation_appendix5.toml", setup.generators);
+  setup.contact = biomech::load_ground_contact(data + "ground_contact.toml");
+  const simulate::TouchdownPosture td = simulate::load_touchdown(data + "touchdown.toml");
+  setup.p = m.default_parameters();
+  simulate::set_table_7_10(m, setup.p);
+  simulate::DropJumpOptions opt;
+  Case c;
+  c.name = name;
+  c.dof = m.nu();
+  c.sim_ms = 1e300;
+  for (int i = 0; i < repeats; ++i) {
+    auto t0 = clock_type::now();
+    auto r = simulate::simulate_drop_jump(m, setup, simulate::touchdown_state(m, setup.p, td), opt);
+    c.sim_ms = std::min(c.sim_ms, std::chrono::duration<double, std::milli>(clock_type::now() - t0).count());
+    c.sim_rhs_evaluations = r.rhs_evaluations;
+  }
+  return c;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -129,15 +161,34 @@ int main(int argc, char** argv) {
   if (floating) {
     cases.push_back(measure("floating_compliant_27", kanegen::reference::floating_compliant_chain_toml(13, 2, "floating_compliant_27"), 3));
   }
+  // the thesis model (TD_v2) and its pin-joint twin
+  const std::string models = std::string(KANEGEN_SOURCE_DIR) + "/models/drop_jump/";
+  cases.push_back(measure("td_v2_compliant", "", 3, models + "compliant.toml"));
+  cases.push_back(measure("td_v2_pin", "", 3, models + "pin.toml"));
+  // whole drop-jump simulations
+  kanegen::Model compliant(kanegen_model_drop_jump_compliant()), pin(kanegen_model_drop_jump_pin());
+  cases.push_back(measure_simulation("drop_jump_compliant_sim", compliant, 3));
+  cases.push_back(measure_simulation("drop_jump_pin_sim", pin, 3));
   fmt::print("{:<24} {:>4} {:>14} {:>10} {:>10} {:>10} {:>9} {:>9} {:>10}\n", "case", "dof", "derive+emit s",
              "derive s", "emit s", "compile s", "ops", "M,F ns", "rhs ns");
-  for (const auto& c : cases)
+  for (const auto& c : cases) {
+    if (c.sim_ms >= 0) {
+      fmt::print("{:<24} {:>4}   simulation touchdown to take-off: {:.2f} ms, {} RHS evaluations\n", c.name, c.dof,
+                 c.sim_ms, c.sim_rhs_evaluations);
+      continue;
+    }
     fmt::print("{:<24} {:>4} {:>14.4f} {:>10.4f} {:>10.4f} {:>10.2f} {:>9} {:>9.0f} {:>10.0f}\n", c.name, c.dof,
                c.derive_emit_s, c.derive_s, c.emit_s, c.compile_s, c.operations, c.mf_ns, c.rhs_ns);
+  }
   if (!json.empty()) {
     std::string s = "{\"cases\": [";
     for (size_t i = 0; i < cases.size(); ++i) {
       const auto& c = cases[i];
+      if (c.sim_ms >= 0) {
+        s += fmt::format("{}\n  {{\"name\": \"{}\", \"dof\": {}, \"sim_ms\": {:.6g}, \"rhs_evaluations\": {}}}", i ? "," : "",
+                         c.name, c.dof, c.sim_ms, c.sim_rhs_evaluations);
+        continue;
+      }
       s += fmt::format("{}\n  {{\"name\": \"{}\", \"dof\": {}, \"derive_emit_s\": {:.6g}, \"rhs_ns\": {:.6g}, "
                        "\"mass_forcing_ns\": {:.6g}, \"compile_s\": {:.4g}, \"operations\": {}}}",
                        i ? "," : "", c.name, c.dof, c.derive_emit_s, c.rhs_ns, c.mf_ns, c.compile_s, c.operations);
