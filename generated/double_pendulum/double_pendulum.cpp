@@ -8,7 +8,7 @@
 //   r (0):
 //   p (5): m1 m2 l1 l2 g
 //   y (7): bob1_x bob1_y bob2_x bob2_y kinetic_energy gravity_energy energy
-// source hash: 5b1ea97c6685740d
+// source hash: 32dfa87c6cb98773
 
 #include <cmath>
 
@@ -87,7 +87,7 @@ void kinematics(double t, const double* kg_q, const double* kg_u, const double* 
 
 // solve M x = b in place (x (nu) holds b), unrolled Cholesky; 1 when M is not positive definite
 int solve_mass_matrix(const double* kg_M, double* kg_x) {
-  // 2 x 2, 1 of 1 entries below the diagonal non-zero after fill-in
+  // 2 x 2 in minimum-degree order, 1 of 1 entries below the diagonal non-zero after fill-in
   const double d0 = kg_M[0];
   if (!(d0 > 0.0)) return 1;
   const double v0 = 1.0/std::sqrt(d0);
@@ -97,8 +97,10 @@ int solve_mass_matrix(const double* kg_M, double* kg_x) {
   const double v1 = 1.0/std::sqrt(d1);
   const double y0 = (kg_x[0])*v0;
   const double y1 = (kg_x[1] - l1_0*y0)*v1;
-  kg_x[1] = (y1)*v1;
-  kg_x[0] = (y0 - l1_0*kg_x[1])*v0;
+  const double w1 = (y1)*v1;
+  const double w0 = (y0 - l1_0*w1)*v0;
+  kg_x[0] = w0;
+  kg_x[1] = w1;
   return 0;
 }
 
@@ -151,7 +153,7 @@ const double q_initial[] = {0.5, -0.29999999999999999};
 const double u_initial[] = {0, 0};
 
 const kanegen_model_abi model_abi = {
-    KANEGEN_MODEL_ABI_VERSION, "double_pendulum", "models/double_pendulum/double_pendulum.toml", "5b1ea97c6685740d",
+    KANEGEN_MODEL_ABI_VERSION, "double_pendulum", "models/double_pendulum/double_pendulum.toml", "32dfa87c6cb98773",
     2, 2, 0, 5, 7,
     q_names, u_names, input_names, parameter_names, parameter_units, parameter_defaults, output_names,
     q_initial, u_initial, 0,

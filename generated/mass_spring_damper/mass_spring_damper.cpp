@@ -8,7 +8,7 @@
 //   r (1): F_ext
 //   p (4): m k c g
 //   y (6): block_x acceleration kinetic_energy gravity_energy spring_energy energy
-// source hash: 276ac57ed5fd5bd4
+// source hash: 23addc6cf92ddd30
 
 #include <cmath>
 
@@ -46,12 +46,13 @@ void kinematics(double t, const double* kg_q, const double* kg_u, const double* 
 
 // solve M x = b in place (x (nu) holds b), unrolled Cholesky; 1 when M is not positive definite
 int solve_mass_matrix(const double* kg_M, double* kg_x) {
-  // 1 x 1, 0 of 0 entries below the diagonal non-zero after fill-in
+  // 1 x 1 in minimum-degree order, 0 of 0 entries below the diagonal non-zero after fill-in
   const double d0 = kg_M[0];
   if (!(d0 > 0.0)) return 1;
   const double v0 = 1.0/std::sqrt(d0);
   const double y0 = (kg_x[0])*v0;
-  kg_x[0] = (y0)*v0;
+  const double w0 = (y0)*v0;
+  kg_x[0] = w0;
   return 0;
 }
 
@@ -85,7 +86,7 @@ const double q_initial[] = {0.10000000000000001};
 const double u_initial[] = {0};
 
 const kanegen_model_abi model_abi = {
-    KANEGEN_MODEL_ABI_VERSION, "mass_spring_damper", "models/mass_spring_damper/mass_spring_damper.toml", "276ac57ed5fd5bd4",
+    KANEGEN_MODEL_ABI_VERSION, "mass_spring_damper", "models/mass_spring_damper/mass_spring_damper.toml", "23addc6cf92ddd30",
     1, 1, 1, 4, 6,
     q_names, u_names, input_names, parameter_names, parameter_units, parameter_defaults, output_names,
     q_initial, u_initial, 1,

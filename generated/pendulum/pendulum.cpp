@@ -8,7 +8,7 @@
 //   r (0):
 //   p (3): m l g
 //   y (5): bob_x bob_y kinetic_energy gravity_energy energy
-// source hash: dac67b39204921ac
+// source hash: 652a35df7ac0ecd0
 
 #include <cmath>
 
@@ -53,12 +53,13 @@ void kinematics(double t, const double* kg_q, const double* kg_u, const double* 
 
 // solve M x = b in place (x (nu) holds b), unrolled Cholesky; 1 when M is not positive definite
 int solve_mass_matrix(const double* kg_M, double* kg_x) {
-  // 1 x 1, 0 of 0 entries below the diagonal non-zero after fill-in
+  // 1 x 1 in minimum-degree order, 0 of 0 entries below the diagonal non-zero after fill-in
   const double d0 = kg_M[0];
   if (!(d0 > 0.0)) return 1;
   const double v0 = 1.0/std::sqrt(d0);
   const double y0 = (kg_x[0])*v0;
-  kg_x[0] = (y0)*v0;
+  const double w0 = (y0)*v0;
+  kg_x[0] = w0;
   return 0;
 }
 
@@ -96,7 +97,7 @@ const double q_initial[] = {0.5};
 const double u_initial[] = {0};
 
 const kanegen_model_abi model_abi = {
-    KANEGEN_MODEL_ABI_VERSION, "pendulum", "models/pendulum/pendulum.toml", "dac67b39204921ac",
+    KANEGEN_MODEL_ABI_VERSION, "pendulum", "models/pendulum/pendulum.toml", "652a35df7ac0ecd0",
     1, 1, 0, 3, 5,
     q_names, u_names, input_names, parameter_names, parameter_units, parameter_defaults, output_names,
     q_initial, u_initial, 0,

@@ -8,7 +8,7 @@
 //   r (0):
 //   p (4): m I1 I2 I3
 //   y (8): omega_x omega_y omega_z kinetic_energy energy H_x H_y H_z
-// source hash: f889255bef325311
+// source hash: c914ea59f61a7f4b
 
 #include <cmath>
 
@@ -194,7 +194,7 @@ void kinematics(double t, const double* kg_q, const double* kg_u, const double* 
 
 // solve M x = b in place (x (nu) holds b), unrolled Cholesky; 1 when M is not positive definite
 int solve_mass_matrix(const double* kg_M, double* kg_x) {
-  // 3 x 3, 3 of 3 entries below the diagonal non-zero after fill-in
+  // 3 x 3 in minimum-degree order, 3 of 3 entries below the diagonal non-zero after fill-in
   const double d0 = kg_M[0];
   if (!(d0 > 0.0)) return 1;
   const double v0 = 1.0/std::sqrt(d0);
@@ -210,9 +210,12 @@ int solve_mass_matrix(const double* kg_M, double* kg_x) {
   const double y0 = (kg_x[0])*v0;
   const double y1 = (kg_x[1] - l1_0*y0)*v1;
   const double y2 = (kg_x[2] - (l2_0*y0 + l2_1*y1))*v2;
-  kg_x[2] = (y2)*v2;
-  kg_x[1] = (y1 - l2_1*kg_x[2])*v1;
-  kg_x[0] = (y0 - (l1_0*kg_x[1] + l2_0*kg_x[2]))*v0;
+  const double w2 = (y2)*v2;
+  const double w1 = (y1 - l2_1*w2)*v1;
+  const double w0 = (y0 - (l1_0*w1 + l2_0*w2))*v0;
+  kg_x[0] = w0;
+  kg_x[1] = w1;
+  kg_x[2] = w2;
   return 0;
 }
 
@@ -276,7 +279,7 @@ const double q_initial[] = {0.10000000000000001, 0.20000000000000001, 0.29999999
 const double u_initial[] = {0.10000000000000001, 0.20000000000000001, 2};
 
 const kanegen_model_abi model_abi = {
-    KANEGEN_MODEL_ABI_VERSION, "rigid_body_3d", "models/rigid_body_3d/rigid_body_3d.toml", "f889255bef325311",
+    KANEGEN_MODEL_ABI_VERSION, "rigid_body_3d", "models/rigid_body_3d/rigid_body_3d.toml", "c914ea59f61a7f4b",
     3, 3, 0, 4, 8,
     q_names, u_names, input_names, parameter_names, parameter_units, parameter_defaults, output_names,
     q_initial, u_initial, 0,

@@ -451,10 +451,46 @@ std::string minus_sum(const std::string& first, const std::vector<std::string>& 
   return first + " - " + balanced_sum(products, 0, products.size());
 }
 
+// elimination order: greedy minimum degree on the structural graph of M (ties by index, so the
+// order is deterministic); a kinematic tree's leaves go first and its branches fill nothing in
+std::vector<size_t> minimum_degree_order(const std::vector<std::vector<bool>>& adj0) {
+  const size_t n = adj0.size();
+  std::vector<std::vector<bool>> adj = adj0;
+  std::vector<bool> done(n, false);
+  std::vector<size_t> order;
+  for (size_t step = 0; step < n; ++step) {
+    size_t best = n, best_degree = n + 1;
+    for (size_t v = 0; v < n; ++v) {
+      if (done[v]) continue;
+      size_t d = 0;
+      for (size_t w = 0; w < n; ++w) d += (!done[w] && w != v && adj[v][w]) ? 1 : 0;
+      if (d < best_degree) {
+        best = v;
+        best_degree = d;
+      }
+    }
+    // eliminating `best` joins its remaining neighbours
+    std::vector<size_t> nb;
+    for (size_t w = 0; w < n; ++w)
+      if (!done[w] && w != best && adj[best][w]) nb.push_back(w);
+    for (size_t a : nb)
+      for (size_t b : nb) adj[a][b] = true;
+    done[best] = true;
+    order.push_back(best);
+  }
+  return order;
+}
+
 std::string cholesky_solve(const std::vector<ex>& M, size_t n, size_t* ops) {
+  // P M P^T = L L^T with P from a minimum-degree order
+  std::vector<std::vector<bool>> adj(n, std::vector<bool>(n, false));
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = 0; j < n; ++j) adj[i][j] = !M[i * n + j].is_zero();
+  const std::vector<size_t> perm = minimum_degree_order(adj);
+  auto Mp = [&](size_t i, size_t j) { return perm[i] * n + perm[j]; };  // entry (i, j) of P M P^T
   std::vector<std::vector<bool>> nz(n, std::vector<bool>(n, false));
   for (size_t i = 0; i < n; ++i)
-    for (size_t j = 0; j <= i; ++j) nz[i][j] = !M[i * n + j].is_zero();
+    for (size_t j = 0; j <= i; ++j) nz[i][j] = !M[Mp(i, j)].is_zero();
   // fill-in: L_ij != 0 when M_ij != 0 or L_ik L_jk != 0 for some k < j
   for (size_t j = 0; j < n; ++j)
     for (size_t i = j + 1; i < n; ++i)
@@ -469,7 +505,7 @@ std::string cholesky_solve(const std::vector<ex>& M, size_t n, size_t* ops) {
     for (size_t k = 0; k < j; ++k)
       if (nz[j][k]) p.push_back(L(j, k) + "*" + L(j, k));
     o += fmt::format("  const double d{} = {};\n  if (!(d{} > 0.0)) return 1;\n", j,
-                     minus_sum(fmt::format("kg_M[{}]", j * n + j), p, &count), j);
+                     minus_sum(fmt::format("kg_M[{}]", Mp(j, j)), p, &count), j);
     o += fmt::format("  const double v{} = 1.0/std::sqrt(d{});\n", j, j);
     count += 2;
     // column below the diagonal
@@ -479,29 +515,31 @@ std::string cholesky_solve(const std::vector<ex>& M, size_t n, size_t* ops) {
       std::vector<std::string> q;
       for (size_t k = 0; k < j; ++k)
         if (nz[i][k] && nz[j][k]) q.push_back(L(i, k) + "*" + L(j, k));
-      std::string e = M[i * n + j].is_zero() ? std::string("0.0") : fmt::format("kg_M[{}]", i * n + j);
+      std::string e = M[Mp(i, j)].is_zero() ? std::string("0.0") : fmt::format("kg_M[{}]", Mp(i, j));
       o += fmt::format("  const double {} = ({})*v{};\n", L(i, j), minus_sum(e, q, &count), j);
       ++count;
     }
   }
-  // forward and back substitution
+  // forward and back substitution (in the permuted order)
   for (size_t i = 0; i < n; ++i) {
     std::vector<std::string> p;
     for (size_t k = 0; k < i; ++k)
       if (nz[i][k]) p.push_back(fmt::format("{}*y{}", L(i, k), k));
-    o += fmt::format("  const double y{} = ({})*v{};\n", i, minus_sum(fmt::format("kg_x[{}]", i), p, &count), i);
+    o += fmt::format("  const double y{} = ({})*v{};\n", i, minus_sum(fmt::format("kg_x[{}]", perm[i]), p, &count),
+                     i);
     ++count;
   }
   for (size_t i = n; i-- > 0;) {
     std::vector<std::string> p;
     for (size_t k = i + 1; k < n; ++k)
-      if (nz[k][i]) p.push_back(fmt::format("{}*kg_x[{}]", L(k, i), k));
-    o += fmt::format("  kg_x[{}] = ({})*v{};\n", i, minus_sum(fmt::format("y{}", i), p, &count), i);
+      if (nz[k][i]) p.push_back(fmt::format("{}*w{}", L(k, i), k));
+    o += fmt::format("  const double w{} = ({})*v{};\n", i, minus_sum(fmt::format("y{}", i), p, &count), i);
     ++count;
   }
+  for (size_t i = 0; i < n; ++i) o += fmt::format("  kg_x[{}] = w{};\n", perm[i], i);
   *ops += count;
-  return fmt::format("  // {} x {}, {} of {} entries below the diagonal non-zero after fill-in\n", n, n, entries,
-                     n * (n - 1) / 2) + o;
+  return fmt::format("  // {} x {} in minimum-degree order, {} of {} entries below the diagonal non-zero after "
+                     "fill-in\n", n, n, entries, n * (n - 1) / 2) + o;
 }
 
 struct Target {
