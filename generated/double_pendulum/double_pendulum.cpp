@@ -8,7 +8,7 @@
 //   r (0):
 //   p (5): m1 m2 l1 l2 g
 //   y (7): bob1_x bob1_y bob2_x bob2_y kinetic_energy gravity_energy energy
-// source hash: 32dfa87c6cb98773
+// source hash: 3eff6673cb9f9a4c
 
 #include <cmath>
 
@@ -33,7 +33,7 @@ void mass_matrix_forcing(double t, const double* kg_q, const double* kg_u, const
   const double z1 = z0*l1;
   const double z2 = std::cos(q1);
   const double z3 = l1*z2;
-  kg_M[0] = (z1*z1 + z3*z3)*m1 + z3*z3*m2 + z1*m2*z1;
+  kg_M[0] = (z1*z1 + z3*z3)*m1 + z3*(z3*m2) + (z1*m2)*z1;
   const double z4 = q1 - q2;
   const double z5 = std::cos(-z4);
   const double z6 = std::sin(-z4);
@@ -41,13 +41,13 @@ void mass_matrix_forcing(double t, const double* kg_q, const double* kg_u, const
   const double z8 = z7*l2;
   const double z9 = z6*z0 - z5*z2;
   const double z10 = z9*l2;
-  kg_M[2] = z8*m2*z1 - z10*m2*z3;
+  kg_M[2] = (z8*m2)*z1 - (z10*m2)*z3;
   kg_M[3] = (z8*z8 + z10*z10)*m2;
   const double z11 = u1*u1*l1*z2;
   const double z12 = g*m2 - m2*(z9*u2*u2*l2 - z11);
   const double z13 = z0*u1*u1*l1;
   const double z14 = (z13 + z7*u2*u2*l2)*m2;
-  kg_F[0] = -(z1*(g*m1 + m1*z11) + z1*z12 - m1*z13*z3 - z3*z14);
+  kg_F[0] = -(z1*(g*m1 + m1*z11) + z1*z12 - (m1*z13)*z3 - z3*z14);
   kg_F[1] = z12*(z1 - (z8 + z1)) + (z3 - z10 - z3)*z14;
   kg_M[1] = kg_M[2];
 }
@@ -65,13 +65,13 @@ void mass_matrix(double t, const double* kg_q, const double* kg_p, double* kg_M)
   const double z1 = z0*l1;
   const double z2 = std::cos(q1);
   const double z3 = l1*z2;
-  kg_M[0] = (z1*z1 + z3*z3)*m1 + z3*z3*m2 + z1*m2*z1;
+  kg_M[0] = (z1*z1 + z3*z3)*m1 + z3*(z3*m2) + (z1*m2)*z1;
   const double z4 = q1 - q2;
   const double z5 = std::cos(-z4);
   const double z6 = std::sin(-z4);
   const double z7 = (z0*z5 + z6*z2)*l2;
   const double z8 = (z6*z0 - z5*z2)*l2;
-  kg_M[2] = z7*m2*z1 - z8*m2*z3;
+  kg_M[2] = (z7*m2)*z1 - (z8*m2)*z3;
   kg_M[3] = (z7*z7 + z8*z8)*m2;
   kg_M[1] = kg_M[2];
 }
@@ -153,7 +153,7 @@ const double q_initial[] = {0.5, -0.29999999999999999};
 const double u_initial[] = {0, 0};
 
 const kanegen_model_abi model_abi = {
-    KANEGEN_MODEL_ABI_VERSION, "double_pendulum", "models/double_pendulum/double_pendulum.toml", "32dfa87c6cb98773",
+    KANEGEN_MODEL_ABI_VERSION, "double_pendulum", "models/double_pendulum/double_pendulum.toml", "3eff6673cb9f9a4c",
     2, 2, 0, 5, 7,
     q_names, u_names, input_names, parameter_names, parameter_units, parameter_defaults, output_names,
     q_initial, u_initial, 0,

@@ -8,7 +8,7 @@
 //   r (12): ry1 rz1 ry3 rz3 ry5 rz5 rmtptq ranktq rknetq rhiptq rshotq relbtq
 //   p (88): ma mc me mg mi mj mk ml mr mew mgw mijw ia ic ie ig ii ij ik il ir iew igw iijw la lao lc1 lco1 lc2 lco2 le leo lg lgo li lio lj ljo lk lko ll llo lr lro lew lewo lgw lgwo lacc2 lacc3 lacc4 lacc5 lacc6 lacc1 lijwopercent thetarfoot AKJ shdist3 shdist2 shdist1 shdist0 ks6 kd6 ks7 kd7 ks8 kd8 ks9 kd9 ks11 kd11 ks13 kd13 ks15 kd15 ks16 kd16 epsr ksy1 ksy2 kdy1 ks1 ks17 kd1 ks2 ks3 kd2 g
 //   y (181): pop1_x pop1_y pop3_x pop3_y pop5_x pop5_y pop7_x pop7_y pop9_x pop9_y pop11_x pop11_y pop13_x pop13_y pop15_x pop15_y pop16_x pop16_y pop17_x pop17_y pop18_x pop18_y pop19_x pop19_y pop20_x pop20_y pop21_x pop21_y pop23_x pop23_y pop25_x pop25_y pop27_x pop27_y pop29_x pop29_y pop30_x pop30_y pop31_x pop31_y pop32_x pop32_y pop33_x pop33_y pop34_x pop34_y pop35_x pop35_y pop37_x pop37_y pop39_x pop39_y pop41_x pop41_y pop43_x pop43_y pop44_x pop44_y poao_x poao_y poco_x poco_y poeo_x poeo_y pogo_x pogo_y poio_x poio_y pojo_x pojo_y poko_x poko_y polo_x polo_y poro_x poro_y poewo_x poewo_y pogwo_x pogwo_y poijwo_x poijwo_y vop1_x vop1_y vop3_x vop3_y vop5_x vop5_y poCM_x poCM_y vocm_x vocm_y aocm_x aocm_y orientation ACA AEC AGE AIG mid_trunk_angle neck_angle ALJ ARL LTWM LTWMCM SHDIST r6x r6y rd6x rd6y stretch1 velocity1 rs1 stretch2 velocity2 rs3 stretch3 velocity3 rs5 stretch4 velocity4 rs7 stretch5 velocity5 rs9 stretch6 velocity6 rs10 stretch7 velocity7 rsy11 stretch8 velocity8 rsy13 stretch9 velocity9 rsy15 stretch10 velocity10 rsz17 stretch_mt rs16 GRFy GRFz GRFres CoP ap29_x ap29_y aop29 ap30_x ap30_y aop30 ap31_x ap31_y aop31 ap32_x ap32_y aop32 ap33_x ap33_y aop33 ap34_x ap34_y aop34 KECM PECM PEsew PEsgw PEsijw PEsy11 PEsy13 PEsy15 PEs16 PEsz17 PEsjoint PEsT PEtot TENERGY LMOM_x LMOM_y AMOM_z
-// source hash: a1250574d36bbfa4
+// source hash: 8c0c1aeb4859fa02
 
 #include <cmath>
 
@@ -132,7 +132,7 @@ void mass_matrix_forcing(double t, const double* kg_q, const double* kg_u, const
   const double lgwo = kg_p[47];
   const double lijwopercent = kg_p[54];
   const double thetarfoot = kg_p[55];
-  const double AKJ = kg_p[56];
+  const double kg_AKJ = kg_p[56];
   const double shdist3 = kg_p[57];
   const double shdist2 = kg_p[58];
   const double shdist1 = kg_p[59];
@@ -247,8 +247,8 @@ void mass_matrix_forcing(double t, const double* kg_q, const double* kg_u, const
   const double z86 = q8*z28;
   const double z87 = z85 - z45 - z86;
   const double z88 = z87*mew;
-  const double z89 = std::cos(AKJ);
-  const double z90 = std::sin(AKJ);
+  const double z89 = std::cos(kg_AKJ);
+  const double z90 = std::sin(kg_AKJ);
   const double z91 = z37 + 5.0165576126683323e-20*z39;
   const double z92 = z62*z89 + 1.9933988149058552e+19*z90*z91;
   const double z93 = lko*z92;
@@ -982,7 +982,7 @@ void mass_matrix_forcing(double t, const double* kg_q, const double* kg_u, const
   const double z446 = z444*z28 + z445*z26;
   const double z447 = z425*z425*z37*q19 - 2.0*u19*z425*z39 + (z436 + z425*z425*li*z37);
   const double z448 = (z425*z425*z91*ljo + z447)*mj;
-  const double z449 = ma*z14*z416*z416*z127;
+  const double z449 = ma*(z14*z416*z416*z127);
   const double z450 = q21*q21;
   const double z451 = q20*q20;
   const double z452 = z450 + z451;
@@ -1059,7 +1059,7 @@ void mass_matrix_forcing(double t, const double* kg_q, const double* kg_u, const
   const double z522 = mg*(z73*z423*z423*z32 + 2.0*z502) - g*mg;
   const double z523 = mew*(z494*z494*z52*z55 - 2.0*(z492*z28 - 0.5*z501 + z493*z26)) - mew*g;
   const double z524 = z523 + z512 + z520;
-  const double z525 = z416*z416*z17*z127*ma - g*ma;
+  const double z525 = (z416*z416*z17*z127)*ma - g*ma;
   kg_F[1] = -2.0*(z505 + 0.25*z506 + 0.5*z507 - 0.5*z511 - 0.5*z512 - z513 - 0.5*z517 - 0.5*z509 + 0.5*z518 - 0.5*rz3 + 2.5082788063341661e-20*z519 - 0.5*rz5 - 0.5*z520 - 0.5*z521 + 0.5*z522 - 0.5*z510 + 0.5*z524 + 0.5*z525 - 0.5*rz1);
   const double z526 = z511*z156;
   const double z527 = (z131 - (z69*z22 + z67*z18)*lc2)*rz5;
@@ -1605,7 +1605,7 @@ void mass_matrix(double t, const double* kg_q, const double* kg_p, double* kg_M)
   const double lgwo = kg_p[47];
   const double lijwopercent = kg_p[54];
   const double thetarfoot = kg_p[55];
-  const double AKJ = kg_p[56];
+  const double kg_AKJ = kg_p[56];
   const double shdist3 = kg_p[57];
   const double shdist2 = kg_p[58];
   const double shdist1 = kg_p[59];
@@ -1694,8 +1694,8 @@ void mass_matrix(double t, const double* kg_q, const double* kg_p, double* kg_M)
   const double z78 = mk*z77;
   const double z79 = q7*z26 - z45 - q8*z28;
   const double z80 = z79*mew;
-  const double z81 = std::cos(AKJ);
-  const double z82 = std::sin(AKJ);
+  const double z81 = std::cos(kg_AKJ);
+  const double z82 = std::sin(kg_AKJ);
   const double z83 = z37 + 5.0165576126683323e-20*z39;
   const double z84 = lko*(z59*z81 + 1.9933988149058552e+19*z82*z83);
   const double z85 = mk*z84;
@@ -3353,7 +3353,7 @@ void outputs(double t, const double* kg_q, const double* kg_u, const double* kg_
   const double lacc1 = kg_p[53];
   const double lijwopercent = kg_p[54];
   const double thetarfoot = kg_p[55];
-  const double AKJ = kg_p[56];
+  const double kg_AKJ = kg_p[56];
   const double shdist3 = kg_p[57];
   const double shdist2 = kg_p[58];
   const double shdist1 = kg_p[59];
@@ -3477,8 +3477,8 @@ void outputs(double t, const double* kg_q, const double* kg_u, const double* kg_
   const double z75 = z74*lj;
   const double z76 = z75 - 1.9933988149058552e+19*z70;
   kg_y[23] = 5.0165576126683323e-20*z76;
-  const double z77 = std::sin(AKJ);
-  const double z78 = std::cos(AKJ);
+  const double z77 = std::sin(kg_AKJ);
+  const double z78 = std::cos(kg_AKJ);
   const double z79 = z74*z77 - 1.9933988149058552e+19*z78*z71;
   kg_y[24] = 5.0165576126683323e-20*(z79*lk + 1.9933988149058552e+19*z73);
   const double z80 = z74*z78 + 1.9933988149058552e+19*z77*z71;
@@ -3794,7 +3794,7 @@ void outputs(double t, const double* kg_q, const double* kg_u, const double* kg_
   const double z323 = u26*u26*(shdist2 + 3.0*q26*shdist3) - 0.5*z221*z221*z81;
   const double z324 = z321*z89 - z90*z322 + 2.0*(z323*z71 - 5.0165576126683323e-20*z74*z221*u26*z241 - 0.5*z300);
   const double z325 = z285 + z168;
-  kg_y[92] = (mc*(z279*u25_dot - z279*u3_dot - 0.5*(z15*z212*z212*z16*z157 + 2.0*z280 + z212*z212*z14*z158) + u1_dot + z279*u23_dot + z279*u24_dot + z281) + mk*(z282 + z283 - z284 + 5.0165576126683323e-20*u3_dot*(z185 - z289) - z290 - (z301 + 5.0165576126683323e-20*z221*z221*z79*lko) + z302 + z303 + z304 + z305 + u1_dot + z306 + z281 - z307) + (z282 - z308*u25_dot - z284 - z290 + z303 + u1_dot + z308*u3_dot - 2.0*(z297 + 0.5*z170*z219*z219*z49) + z306 + z281 - z307)*mg + mi*(z282 - z284 - z290 + z302 + z303 + z304 - (z287 - z177)*u3_dot + z305 + u1_dot - (z221*z221*lio*z61 + z299) + z306 + z281 - z307) - mew*(u25_dot*z309 + z284 + z290 - 2.0*(z310*z34 - z311*z37 + 0.5*z295 + 0.5*z256*z256*z195*z129) - u4_dot*z198 + u7_dot*z37 - u1_dot + u8_dot*z34 + u24_dot*z309 - u3_dot*z309 - z306 - z281) - ma*(z155*u23_dot + u22_dot*z155 - z5*z209*z209*z152 + u24_dot*z155 - u1_dot + u25_dot*z155 - z155*u3_dot) + (z282 + z283 - z284 - z290 + z302 + z303 + z304 + z305 + u1_dot - (z221*z221*z71*ljo + z300) - 5.0165576126683323e-20*(z181 - 1.9933988149058552e+19*z288)*u3_dot + z306 + z281 - z307)*mj + mgw*(u9_dot*z52 + z282 + z203*u5_dot - z312*u3_dot - z284 + u25_dot*z312 - z290 - (z139*z250*z250*z200 + 2.0*(z297 - z313*z52 + 0.5*z314*z49)) + z303 + u1_dot + u10_dot*z49 + z306 + z281 - z307) + mijw*(z282 + 2.0*(z315*z64 - 0.5*z61*z316 - 0.5*z299 - 0.5*z149*z150*lijwopercent*z233*z233 - u19*z151*lijwopercent*z233) - z284 - z290 + z302 - (z207 - (z144 - z287 - z145))*u3_dot + z303 + z304 + z305 + u1_dot + u19_dot*z149*lijwopercent + u11_dot*z64 - z207*u6_dot + u12_dot*z61 + z306 + z281 - z307) - (z317 - z282 - z283 - z193*u27_dot + z284 + z290 - (z318 + z100 + z193)*u26_dot - z302 - z319 - z303 - z304 - z305 - u1_dot - u3_dot*(z193 + (z320 + z100)) - (z324 - z96*ll*z246*z246 - lro*z104*z248*z248) - z306 - z281 + z307)*mr - ml*(z317 - z282 - z283 + z284 + z290 - (z324 - z96*llo*z246*z246) - (z189 + z320)*u3_dot - z302 - (z189 + z318)*u26_dot - z319 - z303 - z304 - z305 - u1_dot - z306 - z281 + z307) - me*(z325*u3_dot + z284 - (z165*z34*z217*z217 + z295) + z290 - z325*u24_dot - u1_dot - z325*u25_dot - z306 - z281))/z213;
+  kg_y[92] = (mc*(z279*u25_dot - z279*u3_dot - 0.5*(z15*z212*z212*z16*z157 + 2.0*z280 + z212*z212*z14*z158) + u1_dot + z279*u23_dot + z279*u24_dot + z281) + mk*(z282 + z283 - z284 + 5.0165576126683323e-20*u3_dot*(z185 - z289) - z290 - (z301 + 5.0165576126683323e-20*z221*z221*z79*lko) + z302 + z303 + z304 + z305 + u1_dot + z306 + z281 - z307) + (z282 - z308*u25_dot - z284 - z290 + z303 + u1_dot + z308*u3_dot - 2.0*(z297 + 0.5*z170*z219*z219*z49) + z306 + z281 - z307)*mg + mi*(z282 - z284 - z290 + z302 + z303 + z304 - (z287 - z177)*u3_dot + z305 + u1_dot - (z221*z221*lio*z61 + z299) + z306 + z281 - z307) - mew*(u25_dot*z309 + z284 + z290 - 2.0*(z310*z34 - z311*z37 + 0.5*z295 + 0.5*z256*z256*z195*z129) - u4_dot*z198 + u7_dot*z37 - u1_dot + u8_dot*z34 + u24_dot*z309 - u3_dot*z309 - z306 - z281) - ma*(z155*u23_dot + u22_dot*z155 - z5*z209*z209*z152 + u24_dot*z155 - u1_dot + u25_dot*z155 - z155*u3_dot) + (z282 + z283 - z284 - z290 + z302 + z303 + z304 + z305 + u1_dot - (z221*z221*z71*ljo + z300) - 5.0165576126683323e-20*(z181 - 1.9933988149058552e+19*z288)*u3_dot + z306 + z281 - z307)*mj + mgw*(u9_dot*z52 + z282 + z203*u5_dot - z312*u3_dot - z284 + u25_dot*z312 - z290 - (z139*z250*z250*z200 + 2.0*(z297 - z313*z52 + 0.5*z314*z49)) + z303 + u1_dot + u10_dot*z49 + z306 + z281 - z307) + mijw*(z282 + 2.0*(z315*z64 - 0.5*z61*z316 - 0.5*z299 - 0.5*z149*z150*lijwopercent*z233*z233 - u19*z151*lijwopercent*z233) - z284 - z290 + z302 - (z207 - (z144 - z287 - z145))*u3_dot + z303 + z304 + z305 + u1_dot + u19_dot*(z149*lijwopercent) + u11_dot*z64 - z207*u6_dot + u12_dot*z61 + z306 + z281 - z307) - (z317 - z282 - z283 - z193*u27_dot + z284 + z290 - (z318 + z100 + z193)*u26_dot - z302 - z319 - z303 - z304 - z305 - u1_dot - u3_dot*(z193 + (z320 + z100)) - (z324 - z96*ll*z246*z246 - lro*z104*z248*z248) - z306 - z281 + z307)*mr - ml*(z317 - z282 - z283 + z284 + z290 - (z324 - z96*llo*z246*z246) - (z189 + z320)*u3_dot - z302 - (z189 + z318)*u26_dot - z319 - z303 - z304 - z305 - u1_dot - z306 - z281 + z307) - me*(z325*u3_dot + z284 - (z165*z34*z217*z217 + z295) + z290 - z325*u24_dot - u1_dot - z325*u25_dot - z306 - z281))/z213;
   const double z326 = z6 + 0.5*z159 + 0.5*z160;
   const double z327 = la*z209*z209*z8;
   const double z328 = z6*u22_dot;
@@ -3827,14 +3827,14 @@ void outputs(double t, const double* kg_q, const double* kg_u, const double* kg_
   const double z355 = z82 + z339;
   const double z356 = z90*u20_dot;
   const double z357 = z335 + z171;
-  kg_y[93] = (mc*(z326*u3_dot - z326*u25_dot - z326*u23_dot + 0.5*(z212*z212*z16*z158 - 2.0*z327 - z15*z212*z212*z14*z157) - u24_dot*z326 - z328 + u2_dot) - mew*(z329 - u24_dot*z331 - u25_dot*z331 + u4_dot*z196 + u7_dot*z34 - z332 + z328 - u2_dot + u3_dot*z331 - u8_dot*z37 - (z256*z256*z195*z130 - 2.0*(z310*z37 - 0.5*z333 + z311*z34)) + z334) - mk*(z329 + z336 + z337 - 5.0165576126683323e-20*(z183 + 1.9933988149058552e+19*z340)*u3_dot + z341 - 5.0165576126683323e-20*(z221*z221*lko*z80 + 3.9867976298117104e+19*z345) - z346 + z347 + z348 - z332 + z328 + z349 - u2_dot + z334) - me*(z329 + z350*u3_dot - (z333 - z37*z165*z217*z217) - z332 + z328 - u2_dot - u24_dot*z350 - u25_dot*z350 + z334) - mgw*(z329 + u25_dot*z351 + z336 + u10_dot*z52 - z351*u3_dot + z347 - u9_dot*z49 - z332 + z328 + z349 - u2_dot - z201*u5_dot - (z250*z250*z200*z140 + (z314*z52 + 2.0*z313*z49 + 2.0*z342)) + z334) - mijw*(z329 + (z151*z150*lijwopercent*z233*z233 + 2.0*(z343 - z315*z61 - 0.5*z316*z64) - 2.0*u19*z149*lijwopercent*z233) - z61*u11_dot + z336 - (z141 + z142 + z338 + z205)*u3_dot + z341 - z346 + z347 + u12_dot*z64 + z348 - z332 + z328 + z349 - u2_dot - u19_dot*z151*lijwopercent - z205*u6_dot + z334) - (z329 + z336 - u26_dot*(z97 + 5.0165576126683323e-20*z352 + z191) + z337 - (z99*ll*z246*z246 + z353 + lro*z248*z248*z105) + z341 - z346 + z347 + z348 + z354 - z332 + z328 + z349 - u2_dot - u3_dot*(z97 + z355 + z191) - u27_dot*z191 + z356 + z334)*mr - (z329 + z336 + z337 - 5.0165576126683323e-20*(z352 + 1.9933988149058552e+19*z187)*u26_dot + z341 - z346 + z347 + z348 + z354 - u3_dot*(z355 + z187) - z332 + z328 + z349 - u2_dot - (z99*llo*z246*z246 + z353) + z356 + z334)*ml + (u25_dot*z153 + z209*z209*z8*z152 + u2_dot + u24_dot*z153 + u22_dot*z153 + u23_dot*z153 - u3_dot*z153)*ma - mi*(z329 + z336 - (z338 + z175)*u3_dot + z341 - z346 + z347 + z348 + 2.0*(z343 - 0.5*z221*z221*lio*z64) - z332 + z328 + z349 - u2_dot + z334) - mg*(z329 + u25_dot*z357 + z336 + z347 - z332 + z328 + z349 - u2_dot - (z170*z219*z219*z52 + 2.0*z342) - z357*u3_dot + z334) - mj*(z329 + z336 + z337 - (z179 + z339)*u3_dot + z341 - z346 + z347 + z348 - 2.0*(z344 - 2.5082788063341661e-20*z74*z221*z221*ljo) - z332 + z328 + z349 - u2_dot + z334))/z213;
+  kg_y[93] = (mc*(z326*u3_dot - z326*u25_dot - z326*u23_dot + 0.5*(z212*z212*z16*z158 - 2.0*z327 - z15*z212*z212*z14*z157) - u24_dot*z326 - z328 + u2_dot) - mew*(z329 - u24_dot*z331 - u25_dot*z331 + u4_dot*z196 + u7_dot*z34 - z332 + z328 - u2_dot + u3_dot*z331 - u8_dot*z37 - (z256*z256*z195*z130 - 2.0*(z310*z37 - 0.5*z333 + z311*z34)) + z334) - mk*(z329 + z336 + z337 - 5.0165576126683323e-20*(z183 + 1.9933988149058552e+19*z340)*u3_dot + z341 - 5.0165576126683323e-20*(z221*z221*lko*z80 + 3.9867976298117104e+19*z345) - z346 + z347 + z348 - z332 + z328 + z349 - u2_dot + z334) - me*(z329 + z350*u3_dot - (z333 - z37*z165*z217*z217) - z332 + z328 - u2_dot - u24_dot*z350 - u25_dot*z350 + z334) - mgw*(z329 + u25_dot*z351 + z336 + u10_dot*z52 - z351*u3_dot + z347 - u9_dot*z49 - z332 + z328 + z349 - u2_dot - z201*u5_dot - (z250*z250*z200*z140 + (z314*z52 + 2.0*z313*z49 + 2.0*z342)) + z334) - mijw*(z329 + (z151*z150*lijwopercent*z233*z233 + 2.0*(z343 - z315*z61 - 0.5*z316*z64) - 2.0*u19*z149*lijwopercent*z233) - z61*u11_dot + z336 - (z141 + z142 + z338 + z205)*u3_dot + z341 - z346 + z347 + u12_dot*z64 + z348 - z332 + z328 + z349 - u2_dot - u19_dot*(z151*lijwopercent) - z205*u6_dot + z334) - (z329 + z336 - u26_dot*(z97 + 5.0165576126683323e-20*z352 + z191) + z337 - (z99*ll*z246*z246 + z353 + lro*z248*z248*z105) + z341 - z346 + z347 + z348 + z354 - z332 + z328 + z349 - u2_dot - u3_dot*(z97 + z355 + z191) - u27_dot*z191 + z356 + z334)*mr - (z329 + z336 + z337 - 5.0165576126683323e-20*(z352 + 1.9933988149058552e+19*z187)*u26_dot + z341 - z346 + z347 + z348 + z354 - u3_dot*(z355 + z187) - z332 + z328 + z349 - u2_dot - (z99*llo*z246*z246 + z353) + z356 + z334)*ml + (u25_dot*z153 + z209*z209*z8*z152 + u2_dot + u24_dot*z153 + u22_dot*z153 + u23_dot*z153 - u3_dot*z153)*ma - mi*(z329 + z336 - (z338 + z175)*u3_dot + z341 - z346 + z347 + z348 + 2.0*(z343 - 0.5*z221*z221*lio*z64) - z332 + z328 + z349 - u2_dot + z334) - mg*(z329 + u25_dot*z357 + z336 + z347 - z332 + z328 + z349 - u2_dot - (z170*z219*z219*z52 + 2.0*z342) - z357*u3_dot + z334) - mj*(z329 + z336 + z337 - (z179 + z339)*u3_dot + z341 - z346 + z347 + z348 - 2.0*(z344 - 2.5082788063341661e-20*z74*z221*z221*ljo) - z332 + z328 + z349 - u2_dot + z334))/z213;
   kg_y[94] = q3;
   kg_y[95] = q22;
   kg_y[96] = q23;
   kg_y[97] = q24;
   kg_y[98] = q25;
   kg_y[99] = 0.0;
-  kg_y[100] = AKJ;
+  kg_y[100] = kg_AKJ;
   kg_y[101] = q26;
   kg_y[102] = q27;
   kg_y[103] = z150;
@@ -4033,7 +4033,7 @@ const double q_initial[] = {0, 0, 1.4301999999999999, 0, 0, 0, 0, 0, 0, 0, 0, 0,
 const double u_initial[] = {0.6089, -3.6818, -0.5252, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
 
 const kanegen_model_abi model_abi = {
-    KANEGEN_MODEL_ABI_VERSION, "drop_jump_compliant", "models/drop_jump/compliant.toml", "a1250574d36bbfa4",
+    KANEGEN_MODEL_ABI_VERSION, "drop_jump_compliant", "models/drop_jump/compliant.toml", "8c0c1aeb4859fa02",
     27, 27, 12, 88, 181,
     q_names, u_names, input_names, parameter_names, parameter_units, parameter_defaults, output_names,
     q_initial, u_initial, 1,

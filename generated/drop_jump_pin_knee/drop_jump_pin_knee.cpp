@@ -8,7 +8,7 @@
 //   r (12): ry1 rz1 ry3 rz3 ry5 rz5 rmtptq ranktq rknetq rhiptq rshotq relbtq
 //   p (88): ma mc me mg mi mj mk ml mr mew mgw mijw ia ic ie ig ii ij ik il ir iew igw iijw la lao lc1 lco1 lc2 lco2 le leo lg lgo li lio lj ljo lk lko ll llo lr lro lew lewo lgw lgwo lacc2 lacc3 lacc4 lacc5 lacc6 lacc1 lijwopercent thetarfoot AKJ shdist3 shdist2 shdist1 shdist0 ks6 kd6 ks7 kd7 ks8 kd8 ks9 kd9 ks11 kd11 ks13 kd13 ks15 kd15 ks16 kd16 epsr ksy1 ksy2 kdy1 ks1 ks17 kd1 ks2 ks3 kd2 g
 //   y (181): pop1_x pop1_y pop3_x pop3_y pop5_x pop5_y pop7_x pop7_y pop9_x pop9_y pop11_x pop11_y pop13_x pop13_y pop15_x pop15_y pop16_x pop16_y pop17_x pop17_y pop18_x pop18_y pop19_x pop19_y pop20_x pop20_y pop21_x pop21_y pop23_x pop23_y pop25_x pop25_y pop27_x pop27_y pop29_x pop29_y pop30_x pop30_y pop31_x pop31_y pop32_x pop32_y pop33_x pop33_y pop34_x pop34_y pop35_x pop35_y pop37_x pop37_y pop39_x pop39_y pop41_x pop41_y pop43_x pop43_y pop44_x pop44_y poao_x poao_y poco_x poco_y poeo_x poeo_y pogo_x pogo_y poio_x poio_y pojo_x pojo_y poko_x poko_y polo_x polo_y poro_x poro_y poewo_x poewo_y pogwo_x pogwo_y poijwo_x poijwo_y vop1_x vop1_y vop3_x vop3_y vop5_x vop5_y poCM_x poCM_y vocm_x vocm_y aocm_x aocm_y orientation ACA AEC AGE AIG mid_trunk_angle neck_angle ALJ ARL LTWM LTWMCM SHDIST r6x r6y rd6x rd6y stretch1 velocity1 rs1 stretch2 velocity2 rs3 stretch3 velocity3 rs5 stretch4 velocity4 rs7 stretch5 velocity5 rs9 stretch6 velocity6 rs10 stretch7 velocity7 rsy11 stretch8 velocity8 rsy13 stretch9 velocity9 rsy15 stretch10 velocity10 rsz17 stretch_mt rs16 GRFy GRFz GRFres CoP ap29_x ap29_y aop29 ap30_x ap30_y aop30 ap31_x ap31_y aop31 ap32_x ap32_y aop32 ap33_x ap33_y aop33 ap34_x ap34_y aop34 KECM PECM PEsew PEsgw PEsijw PEsy11 PEsy13 PEsy15 PEs16 PEsz17 PEsjoint PEsT PEtot TENERGY LMOM_x LMOM_y AMOM_z
-// source hash: 584a83911b94ecad
+// source hash: 371e6b148426e367
 
 #include <cmath>
 
@@ -128,7 +128,7 @@ void mass_matrix_forcing(double t, const double* kg_q, const double* kg_u, const
   const double lgwo = kg_p[47];
   const double lijwopercent = kg_p[54];
   const double thetarfoot = kg_p[55];
-  const double AKJ = kg_p[56];
+  const double kg_AKJ = kg_p[56];
   const double shdist3 = kg_p[57];
   const double shdist2 = kg_p[58];
   const double shdist1 = kg_p[59];
@@ -266,8 +266,8 @@ void mass_matrix_forcing(double t, const double* kg_q, const double* kg_u, const
   const double z111 = z109 + z110;
   const double z112 = z109 - z111;
   const double z113 = z99*ml + z105 - mr*z112;
-  const double z114 = std::cos(AKJ);
-  const double z115 = std::sin(AKJ);
+  const double z114 = std::cos(kg_AKJ);
+  const double z115 = std::sin(kg_AKJ);
   const double z116 = z62*z114 + 1.9933988149058552e+19*z115*z89;
   const double z117 = lko*z116;
   const double z118 = mk*z117;
@@ -878,7 +878,7 @@ void mass_matrix_forcing(double t, const double* kg_q, const double* kg_u, const
   const double z401 = z398*q7*ks6 + kd6*z400*q7/z399;
   const double z402 = z398*q8*ks6 + kd6*z400*q8/z399;
   const double z403 = z401*z28 + z402*z26;
-  const double z404 = ma*z14*z378*z378*z127;
+  const double z404 = ma*(z14*z378*z378*z127);
   const double z405 = (z393*z393*z89*ljo + z394)*mj;
   const double z406 = q21*q21;
   const double z407 = q20*q20;
@@ -959,7 +959,7 @@ void mass_matrix_forcing(double t, const double* kg_q, const double* kg_u, const
   const double z481 = z480 + z467 + z475;
   const double z482 = g*mg - mg*(z73*z384*z384*z32 + z461);
   const double z483 = mj*(z62*z393*z393*ljo - 3.9867976298117104e+19*z470) + 1.9933988149058552e+19*g*mj;
-  const double z484 = z378*z378*z17*z127*ma - g*ma;
+  const double z484 = (z378*z378*z17*z127)*ma - g*ma;
   kg_F[1] = -(z463 + 0.5*z464 + z465 - z466 - z467 - z468 + z469 - rz3 - z474 - rz5 - z475 - z478 + 5.0165576126683323e-20*z479 - z477 + z481 - z482 - 5.0165576126683323e-20*z483 + z484 - rz1);
   const double z485 = (z131 - (z69*z22 + z67*z18)*lc2)*rz5;
   const double z486 = q11 + z2*z41;
@@ -1441,7 +1441,7 @@ void mass_matrix(double t, const double* kg_q, const double* kg_p, double* kg_M)
   const double lgwo = kg_p[47];
   const double lijwopercent = kg_p[54];
   const double thetarfoot = kg_p[55];
-  const double AKJ = kg_p[56];
+  const double kg_AKJ = kg_p[56];
   const double shdist3 = kg_p[57];
   const double shdist2 = kg_p[58];
   const double shdist1 = kg_p[59];
@@ -1550,8 +1550,8 @@ void mass_matrix(double t, const double* kg_q, const double* kg_p, double* kg_M)
   const double z98 = z90*ll;
   const double z99 = z97 - (z97 + z98);
   const double z100 = z91*ml + z96 - mr*z99;
-  const double z101 = std::cos(AKJ);
-  const double z102 = std::sin(AKJ);
+  const double z101 = std::cos(kg_AKJ);
+  const double z102 = std::sin(kg_AKJ);
   const double z103 = lko*(z59*z101 + 1.9933988149058552e+19*z102*z81);
   const double z104 = mk*z103;
   const double z105 = z59*ljo - 1.9933988149058552e+19*z58;
@@ -2980,7 +2980,7 @@ void outputs(double t, const double* kg_q, const double* kg_u, const double* kg_
   const double lacc1 = kg_p[53];
   const double lijwopercent = kg_p[54];
   const double thetarfoot = kg_p[55];
-  const double AKJ = kg_p[56];
+  const double kg_AKJ = kg_p[56];
   const double shdist3 = kg_p[57];
   const double shdist2 = kg_p[58];
   const double shdist1 = kg_p[59];
@@ -3100,8 +3100,8 @@ void outputs(double t, const double* kg_q, const double* kg_u, const double* kg_
   const double z73 = z72*lj;
   const double z74 = z68 - 5.0165576126683323e-20*z73;
   kg_y[23] = -z74;
-  const double z75 = std::sin(AKJ);
-  const double z76 = std::cos(AKJ);
+  const double z75 = std::sin(kg_AKJ);
+  const double z76 = std::cos(kg_AKJ);
   const double z77 = z72*z75 - 1.9933988149058552e+19*z76*z69;
   kg_y[24] = z71 + 5.0165576126683323e-20*z77*lk;
   const double z78 = z72*z76 + 1.9933988149058552e+19*z75*z69;
@@ -3410,7 +3410,7 @@ void outputs(double t, const double* kg_q, const double* kg_u, const double* kg_
   const double z314 = z88*u21_dot;
   const double z315 = z282 - 5.0165576126683323e-20*z82;
   const double z316 = z279 + z166;
-  kg_y[92] = (mc*(z274*u25_dot - z274*u3_dot - 0.5*(z15*z210*z210*z16*z155 + 2.0*z275 + z210*z210*z14*z156) + u1_dot + z274*u23_dot + z274*u24_dot + z276) + mk*(z277 - z278 + 5.0165576126683323e-20*u3_dot*(z183 - z283) - z284 - (z293 + 5.0165576126683323e-20*z219*z219*z77*lko) + z294 + z295 + z296 + z297 + u1_dot + z298 + z276) - (z168*z217*z217*z47 - z289 + z299*u25_dot + z278 + z284 - z295 - u1_dot - z299*u3_dot - z298 - z276)*mg - mijw*(z278 + (z147*z148*lijwopercent*z231*z231 + 2.0*u19*z149*lijwopercent*z231 - 2.0*(z300*z62 - 0.5*z59*z301 - 0.5*z291)) + z284 - z294 + (z205 - (z142 - z281 - z143))*u3_dot - z295 - z296 - z297 - u1_dot - u19_dot*z147*lijwopercent - u11_dot*z62 + z205*u6_dot - u12_dot*z59 - z298 - z276) - mew*(u25_dot*z302 + z278 + z284 - 2.0*(z303*z34 - z304*z37 + 0.5*z288 + 0.5*z251*z251*z193*z127) - u4_dot*z196 + u7_dot*z37 - u1_dot + u8_dot*z34 + u24_dot*z302 - u3_dot*z302 - z298 - z276) - ma*(z153*u23_dot + u22_dot*z153 - z5*z207*z207*z150 + u24_dot*z153 - u1_dot + u25_dot*z153 - z153*u3_dot) + mgw*(u9_dot*z50 + z201*u5_dot - z305*u3_dot - z278 + u25_dot*z305 - z284 + z295 + u1_dot + u10_dot*z47 + z298 + z276 - (z137*z237*z237*z198 - 2.0*(z306*z50 + 0.5*z289 - 0.5*z307*z47))) - mi*(z219*z219*lio*z59 + z291 + z278 + z284 - z294 - z295 - z296 + (z281 - z175)*u3_dot - z297 - u1_dot - z298 - z276) + (z277 - z278 - z284 + z294 - (z219*z219*z69*ljo + z292) + z295 + z296 + z297 + u1_dot - 5.0165576126683323e-20*(z179 - 1.9933988149058552e+19*z282)*u3_dot + z298 + z276)*mj - (z308 - z277 - z191*u27_dot + (lro*z102*z245*z245 + (z94*ll*z244*z244 - z312)) + z278 + z284 - (z313 + z98 + z191)*u26_dot - z294 - z314 - z295 - z296 - z297 - u1_dot - u3_dot*(z191 + (z315 + z98)) - z298 - z276)*mr - me*(z316*u3_dot + z278 - (z163*z34*z216*z216 + z288) + z284 - z316*u24_dot - u1_dot - z316*u25_dot - z298 - z276) - (z308 - z277 + z278 + z284 - (z187 + z315)*u3_dot - z294 - (z187 + z313)*u26_dot - z314 - z295 - z296 - z297 - u1_dot + (z94*llo*z244*z244 - z312) - z298 - z276)*ml)/z211;
+  kg_y[92] = (mc*(z274*u25_dot - z274*u3_dot - 0.5*(z15*z210*z210*z16*z155 + 2.0*z275 + z210*z210*z14*z156) + u1_dot + z274*u23_dot + z274*u24_dot + z276) + mk*(z277 - z278 + 5.0165576126683323e-20*u3_dot*(z183 - z283) - z284 - (z293 + 5.0165576126683323e-20*z219*z219*z77*lko) + z294 + z295 + z296 + z297 + u1_dot + z298 + z276) - (z168*z217*z217*z47 - z289 + z299*u25_dot + z278 + z284 - z295 - u1_dot - z299*u3_dot - z298 - z276)*mg - mijw*(z278 + (z147*z148*lijwopercent*z231*z231 + 2.0*u19*z149*lijwopercent*z231 - 2.0*(z300*z62 - 0.5*z59*z301 - 0.5*z291)) + z284 - z294 + (z205 - (z142 - z281 - z143))*u3_dot - z295 - z296 - z297 - u1_dot - u19_dot*(z147*lijwopercent) - u11_dot*z62 + z205*u6_dot - u12_dot*z59 - z298 - z276) - mew*(u25_dot*z302 + z278 + z284 - 2.0*(z303*z34 - z304*z37 + 0.5*z288 + 0.5*z251*z251*z193*z127) - u4_dot*z196 + u7_dot*z37 - u1_dot + u8_dot*z34 + u24_dot*z302 - u3_dot*z302 - z298 - z276) - ma*(z153*u23_dot + u22_dot*z153 - z5*z207*z207*z150 + u24_dot*z153 - u1_dot + u25_dot*z153 - z153*u3_dot) + mgw*(u9_dot*z50 + z201*u5_dot - z305*u3_dot - z278 + u25_dot*z305 - z284 + z295 + u1_dot + u10_dot*z47 + z298 + z276 - (z137*z237*z237*z198 - 2.0*(z306*z50 + 0.5*z289 - 0.5*z307*z47))) - mi*(z219*z219*lio*z59 + z291 + z278 + z284 - z294 - z295 - z296 + (z281 - z175)*u3_dot - z297 - u1_dot - z298 - z276) + (z277 - z278 - z284 + z294 - (z219*z219*z69*ljo + z292) + z295 + z296 + z297 + u1_dot - 5.0165576126683323e-20*(z179 - 1.9933988149058552e+19*z282)*u3_dot + z298 + z276)*mj - (z308 - z277 - z191*u27_dot + (lro*z102*z245*z245 + (z94*ll*z244*z244 - z312)) + z278 + z284 - (z313 + z98 + z191)*u26_dot - z294 - z314 - z295 - z296 - z297 - u1_dot - u3_dot*(z191 + (z315 + z98)) - z298 - z276)*mr - me*(z316*u3_dot + z278 - (z163*z34*z216*z216 + z288) + z284 - z316*u24_dot - u1_dot - z316*u25_dot - z298 - z276) - (z308 - z277 + z278 + z284 - (z187 + z315)*u3_dot - z294 - (z187 + z313)*u26_dot - z314 - z295 - z296 - z297 - u1_dot + (z94*llo*z244*z244 - z312) - z298 - z276)*ml)/z211;
   const double z317 = z27*u14_dot;
   const double z318 = z6 - z20;
   const double z319 = z318 - z35;
@@ -3441,14 +3441,14 @@ void outputs(double t, const double* kg_q, const double* kg_u, const double* kg_
   const double z344 = z87*z310 + 1.0033115225336665e-19*(z72*z311 + 1.9933988149058552e+19*z339 + 1.9933988149058552e+19*z219*u26*z242*z69) + z309*z88;
   const double z345 = z88*u20_dot;
   const double z346 = z129 + z130 + z319 + z199;
-  kg_y[93] = -(mg*(z317 + u25_dot*z320 + z321 - (z168*z217*z217*z50 + z324) - z325 + z326 - u2_dot - z320*u3_dot + z327) + mijw*(z317 - z59*u11_dot + z321 - (z139 + z140 + z328 + z203)*u3_dot + z329 - z330 + u12_dot*z62 + z331 - z325 + z326 - (z332 + 2.0*z300*z59 + z301*z62 - z149*z148*lijwopercent*z231*z231 + 2.0*u19*z147*lijwopercent*z231) - u2_dot - u19_dot*z149*lijwopercent - z203*u6_dot + z327) - mc*(z333*u3_dot - z333*u25_dot - z333*u23_dot + 0.5*(z210*z210*z16*z156 - 2.0*z322 - z15*z210*z210*z14*z155) - u24_dot*z333 - z326 + u2_dot) + mew*(z317 - u24_dot*z334 - u25_dot*z334 + u4_dot*z194 + u7_dot*z34 - z325 + z326 - u2_dot + u3_dot*z334 - u8_dot*z37 - (z251*z251*z193*z128 - 2.0*(z303*z37 - 0.5*z323 + z304*z34)) + z327) + me*(z317 + z335*u3_dot - (z323 - z37*z163*z216*z216) - z325 + z326 - u2_dot - u24_dot*z335 - u25_dot*z335 + z327) + mk*(z317 + z321 + z336 - 5.0165576126683323e-20*(z181 + 1.9933988149058552e+19*z338)*u3_dot - 5.0165576126683323e-20*(z219*z219*lko*z78 - z340) + z329 - z330 + z331 - z325 + z326 - u2_dot + z327) + (z317 + z321 - u26_dot*(z95 + 5.0165576126683323e-20*z341 + z189) + z336 + z329 - z330 + z331 + z342 - z325 + z326 - u2_dot - u3_dot*(z95 + z343 + z189) - (z344 + z97*ll*z244*z244 + lro*z245*z245*z103) - u27_dot*z189 + z345 + z327)*mr + mi*(z317 + z321 - (z328 + z173)*u3_dot + z329 - z330 - (z332 + z219*z219*lio*z62) + z331 - z325 + z326 - u2_dot + z327) + (z317 + z321 + z336 - 5.0165576126683323e-20*(z341 + 1.9933988149058552e+19*z185)*u26_dot + z329 - z330 + z331 + z342 - u3_dot*(z343 + z185) - z325 + z326 - u2_dot - (z97*llo*z244*z244 + z344) + z345 + z327)*ml + (z317 + u25_dot*z346 + z321 - (z307*z50 + 2.0*z306*z47 + z324 + z237*z237*z198*z138) + u10_dot*z50 - z346*u3_dot - u9_dot*z47 - z325 + z326 - u2_dot - z199*u5_dot + z327)*mgw - (u25_dot*z151 + z207*z207*z8*z150 + u2_dot + u24_dot*z151 + u22_dot*z151 + u23_dot*z151 - u3_dot*z151)*ma + (z317 + z321 + z336 - (z177 + z337)*u3_dot + z329 - z330 + z331 - z325 + z326 - u2_dot + 5.0165576126683323e-20*(z72*z219*z219*ljo - 3.9867976298117104e+19*z339) + z327)*mj)/z211;
+  kg_y[93] = -(mg*(z317 + u25_dot*z320 + z321 - (z168*z217*z217*z50 + z324) - z325 + z326 - u2_dot - z320*u3_dot + z327) + mijw*(z317 - z59*u11_dot + z321 - (z139 + z140 + z328 + z203)*u3_dot + z329 - z330 + u12_dot*z62 + z331 - z325 + z326 - (z332 + 2.0*z300*z59 + z301*z62 - z149*z148*lijwopercent*z231*z231 + 2.0*u19*z147*lijwopercent*z231) - u2_dot - u19_dot*(z149*lijwopercent) - z203*u6_dot + z327) - mc*(z333*u3_dot - z333*u25_dot - z333*u23_dot + 0.5*(z210*z210*z16*z156 - 2.0*z322 - z15*z210*z210*z14*z155) - u24_dot*z333 - z326 + u2_dot) + mew*(z317 - u24_dot*z334 - u25_dot*z334 + u4_dot*z194 + u7_dot*z34 - z325 + z326 - u2_dot + u3_dot*z334 - u8_dot*z37 - (z251*z251*z193*z128 - 2.0*(z303*z37 - 0.5*z323 + z304*z34)) + z327) + me*(z317 + z335*u3_dot - (z323 - z37*z163*z216*z216) - z325 + z326 - u2_dot - u24_dot*z335 - u25_dot*z335 + z327) + mk*(z317 + z321 + z336 - 5.0165576126683323e-20*(z181 + 1.9933988149058552e+19*z338)*u3_dot - 5.0165576126683323e-20*(z219*z219*lko*z78 - z340) + z329 - z330 + z331 - z325 + z326 - u2_dot + z327) + (z317 + z321 - u26_dot*(z95 + 5.0165576126683323e-20*z341 + z189) + z336 + z329 - z330 + z331 + z342 - z325 + z326 - u2_dot - u3_dot*(z95 + z343 + z189) - (z344 + z97*ll*z244*z244 + lro*z245*z245*z103) - u27_dot*z189 + z345 + z327)*mr + mi*(z317 + z321 - (z328 + z173)*u3_dot + z329 - z330 - (z332 + z219*z219*lio*z62) + z331 - z325 + z326 - u2_dot + z327) + (z317 + z321 + z336 - 5.0165576126683323e-20*(z341 + 1.9933988149058552e+19*z185)*u26_dot + z329 - z330 + z331 + z342 - u3_dot*(z343 + z185) - z325 + z326 - u2_dot - (z97*llo*z244*z244 + z344) + z345 + z327)*ml + (z317 + u25_dot*z346 + z321 - (z307*z50 + 2.0*z306*z47 + z324 + z237*z237*z198*z138) + u10_dot*z50 - z346*u3_dot - u9_dot*z47 - z325 + z326 - u2_dot - z199*u5_dot + z327)*mgw - (u25_dot*z151 + z207*z207*z8*z150 + u2_dot + u24_dot*z151 + u22_dot*z151 + u23_dot*z151 - u3_dot*z151)*ma + (z317 + z321 + z336 - (z177 + z337)*u3_dot + z329 - z330 + z331 - z325 + z326 - u2_dot + 5.0165576126683323e-20*(z72*z219*z219*ljo - 3.9867976298117104e+19*z339) + z327)*mj)/z211;
   kg_y[94] = q3;
   kg_y[95] = q22;
   kg_y[96] = q23;
   kg_y[97] = q24;
   kg_y[98] = q25;
   kg_y[99] = 0.0;
-  kg_y[100] = AKJ;
+  kg_y[100] = kg_AKJ;
   kg_y[101] = q26;
   kg_y[102] = q27;
   kg_y[103] = z148;
@@ -3640,7 +3640,7 @@ const double q_initial[] = {0, 0, 1.4301999999999999, 0, 0, 0, 0, 0, 0, 0, 0, 0,
 const double u_initial[] = {0.6089, -3.6818, -0.5252, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
 
 const kanegen_model_abi model_abi = {
-    KANEGEN_MODEL_ABI_VERSION, "drop_jump_pin_knee", "models/drop_jump/pin_knee.toml", "584a83911b94ecad",
+    KANEGEN_MODEL_ABI_VERSION, "drop_jump_pin_knee", "models/drop_jump/pin_knee.toml", "371e6b148426e367",
     25, 25, 12, 88, 181,
     q_names, u_names, input_names, parameter_names, parameter_units, parameter_defaults, output_names,
     q_initial, u_initial, 1,

@@ -8,7 +8,7 @@
 //   r (0):
 //   p (3): m l g
 //   y (5): bob_x bob_y kinetic_energy gravity_energy energy
-// source hash: 652a35df7ac0ecd0
+// source hash: 0448f704a80d0a95
 
 #include <cmath>
 
@@ -30,7 +30,7 @@ void mass_matrix_forcing(double t, const double* kg_q, const double* kg_u, const
   const double z2 = std::cos(q1);
   const double z3 = l*z2;
   kg_M[0] = (z1*z1 + z3*z3)*m;
-  kg_F[0] = z3*z0*u1*u1*l*m - (g*m + u1*u1*l*z2*m)*z1;
+  kg_F[0] = z3*((z0*u1*u1*l)*m) - (g*m + (u1*u1*l*z2)*m)*z1;
 }
 
 // M (nu*nu, row-major)
@@ -97,7 +97,7 @@ const double q_initial[] = {0.5};
 const double u_initial[] = {0};
 
 const kanegen_model_abi model_abi = {
-    KANEGEN_MODEL_ABI_VERSION, "pendulum", "models/pendulum/pendulum.toml", "652a35df7ac0ecd0",
+    KANEGEN_MODEL_ABI_VERSION, "pendulum", "models/pendulum/pendulum.toml", "0448f704a80d0a95",
     1, 1, 0, 3, 5,
     q_names, u_names, input_names, parameter_names, parameter_units, parameter_defaults, output_names,
     q_initial, u_initial, 0,

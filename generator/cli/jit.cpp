@@ -1,8 +1,10 @@
 #include "jit.h"
 
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -19,7 +21,7 @@ std::string cache_dir() {
   if (const char* d = std::getenv("KANEGEN_CACHE_DIR"); d && *d) return d;
   if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) return (fs::path(x) / "kanegen").string();
   if (const char* h = std::getenv("HOME"); h && *h) return (fs::path(h) / ".cache" / "kanegen").string();
-  return (fs::temp_directory_path() / "kanegen-cache").string();
+  return (fs::temp_directory_path() / fmt::format("kanegen-cache-{}", static_cast<long>(getuid()))).string();
 }
 
 namespace {
@@ -42,7 +44,9 @@ int run(const std::vector<std::string>& argv, const std::string& log) {
     _exit(127);
   }
   int status = 0;
-  waitpid(pid, &status, 0);
+  while (waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) return -1;
+  }
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
@@ -59,20 +63,45 @@ std::string tail(const std::string& path, size_t max_chars) {
 std::shared_ptr<ModelLibrary> compile_and_load(const gen::GeneratedCode& code, const std::string& name) {
   fs::path dir = cache_dir();
   std::error_code ec;
-  fs::create_directories(dir, ec);
+  if (fs::create_directories(dir, ec)) fs::permissions(dir, fs::perms::owner_all, fs::perm_options::replace, ec);
   if (ec) throw std::runtime_error(fmt::format("{}: cannot create the model cache ({})", dir.string(), ec.message()));
-  fs::path so = dir / fmt::format("{}-{}.so", name, code.hash);
-  if (!fs::exists(so)) {
+  // the cache holds code that will be loaded: it must be this user's and not writable by others
+  struct stat st {};
+  if (::stat(dir.c_str(), &st) != 0 || st.st_uid != getuid() || (st.st_mode & (S_IWGRP | S_IWOTH)))
+    throw std::runtime_error(fmt::format("{}: the model cache must belong to this user and be writable by no one else "
+                                         "(set KANEGEN_CACHE_DIR)", dir.string()));
+  const char* cxx = std::getenv("KANEGEN_CXX");
+  const char* inc = std::getenv("KANEGEN_INCLUDE_DIR");
+  const std::string compiler = cxx && *cxx ? cxx : KANEGEN_JIT_CXX;
+  const std::string include = inc && *inc ? inc : KANEGEN_RUNTIME_INCLUDE_DIR;
+  const std::vector<std::string> flags = {"-O2", "-fno-math-errno", "-fPIC", "-shared", "-fvisibility=hidden",
+                                          "-DKANEGEN_MODEL_SHARED"};
+  // the key: the generated source, the compiler and its flags, and the interface header it includes
+  std::string key_text = code.source + "\n" + compiler;
+  for (const auto& f : flags) key_text += " " + f;
+  {
+    std::ifstream h(fs::path(include) / "kanegen" / "model_abi.h");
+    std::stringstream ss;
+    ss << h.rdbuf();
+    key_text += ss.str();
+  }
+  fs::path so = dir / fmt::format("{}-{}.so", name, gen::text_hash(key_text));
+  // a library that no longer loads (truncated, other ABI) is built again
+  if (fs::exists(so)) {
+    try {
+      return ModelLibrary::open(so.string());
+    } catch (const std::exception&) {
+      fs::remove(so, ec);
+    }
+  }
+  {
     // compile into a unique temporary, then rename: concurrent runs never see a partial library
     std::string stem = fmt::format("{}-{}.{}", name, code.hash, getpid());
     fs::path src = dir / (stem + ".cpp"), tmp = dir / (stem + ".so"), log = dir / (stem + ".log");
     gen::write_file_atomically(src.string(), code.source);
-    const char* cxx = std::getenv("KANEGEN_CXX");
-    const char* inc = std::getenv("KANEGEN_INCLUDE_DIR");
-    std::vector<std::string> argv = {cxx && *cxx ? cxx : KANEGEN_JIT_CXX, "-O2", "-fno-math-errno", "-fPIC", "-shared",
-                                     "-fvisibility=hidden", "-DKANEGEN_MODEL_SHARED",
-                                     std::string("-I") + (inc && *inc ? inc : KANEGEN_RUNTIME_INCLUDE_DIR),
-                                     src.string(), "-o", tmp.string()};
+    std::vector<std::string> argv = {compiler};
+    argv.insert(argv.end(), flags.begin(), flags.end());
+    for (const std::string& a : {"-I" + include, src.string(), std::string("-o"), tmp.string()}) argv.push_back(a);
     int rc = run(argv, log.string());
     if (rc != 0) {
       std::string msg = tail(log.string(), 2000);

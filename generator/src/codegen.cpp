@@ -161,7 +161,10 @@ class Graph {
   }
 
   Value convert_uncached(const ex& e) {
-    if (GiNaC::is_a<numeric>(e)) return Value{GiNaC::ex_to<numeric>(e), -1};
+    if (GiNaC::is_a<numeric>(e)) {
+      if (!GiNaC::ex_to<numeric>(e).is_real()) throw std::runtime_error("codegen: a complex number in the equations");
+      return Value{GiNaC::ex_to<numeric>(e), -1};
+    }
     if (GiNaC::is_a<GiNaC::symbol>(e)) {
       auto d = defs_.find(e);
       if (d != defs_.end()) return convert(d->second);  // an intermediate: its definition, shared
@@ -220,7 +223,10 @@ class Graph {
       }
       if (all_numeric) {
         ex v = e.evalf();
-        if (GiNaC::is_a<numeric>(v)) return Value{GiNaC::ex_to<numeric>(v), -1};
+        if (GiNaC::is_a<numeric>(v)) {
+          if (!GiNaC::ex_to<numeric>(v).is_real()) throw std::runtime_error("codegen: a complex number in the equations");
+          return Value{GiNaC::ex_to<numeric>(v), -1};
+        }
       }
       return Value{1, intern(std::move(n))};
     }
@@ -354,6 +360,8 @@ class Printer {
         for (auto& [id, k] : n.factors) {
           std::string b = ref(id);
           b = atom(id, b);
+          // an inline product may hold a division: parenthesised, so that a/(b/c) stays that
+          if (emitted_[id] < 0 && g_.node(id).kind == Kind::mul) b = "(" + b + ")";
           (k > 0 ? num : den).push_back(power(b, std::abs(k)));
         }
         auto join = [&](const std::vector<std::string>& v) {
@@ -414,11 +422,44 @@ class Printer {
 
 std::string c_string(const std::string& s) {
   std::string o = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') o += '\\';
-    o += c;
+  for (unsigned char c : s) {
+    if (c == '"' || c == '\\') {
+      o += '\\';
+      o += static_cast<char>(c);
+    } else if (c < 0x20 || c == 0x7f) {
+      o += fmt::format("\\{:03o}", c);  // control characters as octal escapes
+    } else {
+      o += static_cast<char>(c);
+    }
   }
   return o + "\"";
+}
+
+// text as // comment lines
+std::string comment(const std::string& text) {
+  std::string o;
+  for (char c : text) o += c == '\n' ? std::string("\n//   ") : c == '\r' ? std::string() : std::string(1, c);
+  return o;
+}
+
+// a model name used as a C++ local unless it could be a keyword or a macro (then kg_<name>; model
+// names never start with kg_)
+std::string local_name(const std::string& n) {
+  static const std::set<std::string> words = {
+      "alignas", "alignof", "and", "and_eq", "asm", "auto", "bitand", "bitor", "bool", "break", "case", "catch",
+      "char", "char8_t", "char16_t", "char32_t", "class", "compl", "concept", "const", "consteval", "constexpr",
+      "constinit", "const_cast", "continue", "co_await", "co_return", "co_yield", "decltype", "default", "delete",
+      "do", "double", "dynamic_cast", "else", "enum", "explicit", "export", "extern", "false", "float", "for",
+      "friend", "goto", "if", "inline", "int", "long", "mutable", "namespace", "new", "noexcept", "not", "not_eq",
+      "nullptr", "operator", "or", "or_eq", "private", "protected", "public", "register", "reinterpret_cast",
+      "requires", "return", "short", "signed", "sizeof", "static", "static_assert", "static_cast", "struct",
+      "switch", "template", "this", "thread_local", "throw", "true", "try", "typedef", "typeid", "typename",
+      "union", "unsigned", "using", "virtual", "void", "volatile", "wchar_t", "while", "xor", "xor_eq", "errno",
+      "assert", "std", "t"};
+  bool upper = true;
+  for (char c : n) upper = upper && !(c >= 'a' && c <= 'z');
+  bool macro_like = upper || n.rfind("M_", 0) == 0 || n[0] == '_';
+  return words.count(n) || macro_like ? "kg_" + n : n;
 }
 
 std::string string_array(const std::string& name, const std::vector<std::string>& v) {
@@ -554,13 +595,13 @@ class Emitter {
     for (const auto& z : eq.intermediates) defs_.emplace(z.sym, z.def);
     // leaf symbols -> how the generated code names them
     leaf_["t"] = "t";
-    for (size_t i = 0; i < s.q.size(); ++i) leaf_[s.q_names[i]] = s.q_names[i];
+    for (size_t i = 0; i < s.q.size(); ++i) leaf_[s.q_names[i]] = local_name(s.q_names[i]);
     for (size_t i = 0; i < s.u.size(); ++i) {
-      leaf_[s.u_names[i]] = s.u_names[i];
-      leaf_[s.u_names[i] + "_dot"] = s.u_names[i] + "_dot";
+      leaf_[s.u_names[i]] = local_name(s.u_names[i]);
+      leaf_[s.u_names[i] + "_dot"] = local_name(s.u_names[i] + "_dot");
     }
-    for (size_t i = 0; i < s.r.size(); ++i) leaf_[s.r_names[i]] = s.r_names[i];
-    for (size_t i = 0; i < s.p.size(); ++i) leaf_[s.p_names[i]] = s.p_names[i];
+    for (size_t i = 0; i < s.r.size(); ++i) leaf_[s.r_names[i]] = local_name(s.r_names[i]);
+    for (size_t i = 0; i < s.p.size(); ++i) leaf_[s.p_names[i]] = local_name(s.p_names[i]);
   }
 
   // body of one function: locals for the leaves it uses, temporaries, assignments
@@ -579,7 +620,8 @@ class Emitter {
     const auto& used = pr.leaves_used();
     auto locals = [&](const std::vector<std::string>& names, const char* arr, const std::string& suffix) {
       for (size_t i = 0; i < names.size(); ++i)
-        if (used.count(names[i] + suffix)) pre += fmt::format("  const double {}{} = kg_{}[{}];\n", names[i], suffix, arr, i);
+        if (used.count(names[i] + suffix))
+          pre += fmt::format("  const double {} = kg_{}[{}];\n", leaf_.at(names[i] + suffix), arr, i);
     };
     locals(s_.q_names, "q", "");
     locals(s_.u_names, "u", "");
@@ -620,7 +662,7 @@ class Emitter {
     std::string banner = fmt::format(
         "// generated from {} by kanegen {} — do not edit.\n"
         "// Regenerate with: kanegen generate {} -o DIR (the build does this when the model changes).\n",
-        opt.source_label, KANEGEN_VERSION, opt.source_label);
+        comment(opt.source_label), KANEGEN_VERSION, comment(opt.source_label));
     auto list = [](const std::vector<std::string>& v) {
       std::string s;
       for (const auto& x : v) s += " " + x;
@@ -631,7 +673,7 @@ class Emitter {
 
     std::ostringstream src;
     src << banner << "//\n";
-    src << "// model " << name << (s_.description.empty() ? "" : ": " + s_.description) << "\n";
+    src << "// model " << name << (s_.description.empty() ? "" : ": " + comment(s_.description)) << "\n";
     src << "//   M(q, p) u' = F(t, q, u, r, p),  q' = G(q, u, t, p)\n";
     src << fmt::format("//   q ({}):{}\n//   u ({}):{}\n//   r ({}):{}\n//   p ({}):{}\n//   y ({}):{}\n", nq,
                        list(s_.q_names), nu, list(s_.u_names), nr, list(s_.r_names), np, list(s_.p_names), ny,

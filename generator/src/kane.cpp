@@ -87,7 +87,7 @@ class KanesMethod {
   // a named intermediate unless the expression is trivial
   ex define(const ex& e) {
     if (is_trivial(e)) return e;
-    symbol z(fmt::format("z{}", eq_.intermediates.size()));
+    GiNaC::realsymbol z(fmt::format("z{}", eq_.intermediates.size()));
     eq_.intermediates.push_back({z, e});
     return z;
   }

@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include <unistd.h>
+
 #include <fmt/format.h>
 
 namespace kanegen::gen {
@@ -43,7 +45,8 @@ GeneratedModel generate_model(const std::string& model_path, const std::string& 
 }
 
 void write_file_atomically(const std::string& path, const std::string& text) {
-  std::string tmp = path + ".partial";
+  // a temporary unique to this process, in the same folder (rename is atomic there)
+  std::string tmp = fmt::format("{}.partial.{}", path, static_cast<long>(::getpid()));
   {
     std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
     if (!f) throw std::runtime_error(fmt::format("{}: cannot write", path));
@@ -70,8 +73,13 @@ void write_generated(const GeneratedModel& g, const std::string& dir, const std:
   write_file_atomically(base + ".h", g.code.header);
   write_file_atomically(base + ".cpp", g.code.source);
   if (!depfile.empty()) {
-    std::string deps = base + ".cpp:";
-    for (const auto& f : g.system.files) deps += " " + fs::absolute(f).string();
+    // Makefile syntax: spaces in paths escaped
+    auto escape = [](std::string p) {
+      for (size_t i = 0; (i = p.find(' ', i)) != std::string::npos; i += 2) p.insert(i, "\\");
+      return p;
+    };
+    std::string deps = escape(base + ".cpp") + ":";
+    for (const auto& f : g.system.files) deps += " " + escape(fs::absolute(f).string());
     write_file_atomically(depfile, deps + "\n");
   }
 }

@@ -2,6 +2,7 @@
 #include "kanegen/gen/spec.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <list>
@@ -98,8 +99,8 @@ class Fields {
     const toml::node* n = node(key);
     if (!n) return def;
     if (n->is_integer()) return static_cast<double>(n->as_integer()->get());
-    if (n->is_floating_point()) return n->as_floating_point()->get();
-    throw ModelError(loc(key), fmt::format("{} '{}': '{}' must be a number", e_.kind, e_.name, key));
+    if (n->is_floating_point() && std::isfinite(n->as_floating_point()->get())) return n->as_floating_point()->get();
+    throw ModelError(loc(key), fmt::format("{} '{}': '{}' must be a finite number", e_.kind, e_.name, key));
   }
   bool boolean(const std::string& key) const {
     const toml::node* n = node(key);
@@ -119,6 +120,8 @@ class Fields {
     } else if (n.is_integer()) {
       x.text = std::to_string(n.as_integer()->get());
     } else if (n.is_floating_point()) {
+      if (!std::isfinite(n.as_floating_point()->get()))
+        throw ModelError(x.loc, fmt::format("{} '{}': {} must be finite", e_.kind, e_.name, what));
       x.text = fmt::format("{:.17g}", n.as_floating_point()->get());
     } else {
       throw ModelError(x.loc, fmt::format("{} '{}': {} must be an expression (a string or a number)",
@@ -242,6 +245,8 @@ void merge_table(const toml::table& root, const std::string& path, Merged& m, st
     if (!is_kind && !kTop.count(key))
       throw ModelError(loc_of(v, path), fmt::format("unknown top-level key '{}' (element kinds are written "
                                                     "[[parameter]], [[body]], ...)", key));
+    // the model's name is its own file's (a variant must not take its base's name)
+    if (key == "name" && stack.size() > 1) continue;
     if (!is_kind && key != "include" && key != "remove" && key != "fix") m.top[key] = &v;
   }
 
@@ -303,7 +308,8 @@ void merge_table(const toml::table& root, const std::string& path, Merged& m, st
   if (const toml::node* fx = root.get("fix")) {
     if (!fx->is_table()) throw ModelError(loc_of(*fx, path), "'fix' must be a table: [fix] coordinate = value");
     for (auto&& [k, v] : *fx->as_table()) {
-      if (!v.is_number()) throw ModelError(loc_of(v, path), fmt::format("fix: '{}' must be a number", std::string(k.str())));
+      if (!v.is_number() || (v.is_floating_point() && !std::isfinite(v.as_floating_point()->get())))
+        throw ModelError(loc_of(v, path), fmt::format("fix: '{}' must be a finite number", std::string(k.str())));
       std::string name(k.str());
       auto it = std::find_if(m.fixed.begin(), m.fixed.end(), [&](const auto& e) { return e.first == name; });
       if (it != m.fixed.end()) {
@@ -339,6 +345,8 @@ void merge_file(const std::string& path, const std::string* text, Merged& m, std
                 const SourceLoc& included_from) {
   if (std::find(stack.begin(), stack.end(), path) != stack.end())
     throw ModelError(included_from, fmt::format("'{}' includes itself (through {})", path, stack.back()));
+  // a file included twice (a diamond of includes) is merged once
+  if (std::find(m.files.begin(), m.files.end(), path) != m.files.end()) return;
   m.roots.emplace_back();
   toml::table& root = m.roots.back();
   try {

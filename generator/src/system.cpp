@@ -5,6 +5,7 @@
 #include <functional>
 #include <regex>
 #include <set>
+#include <sstream>
 
 #include <fmt/format.h>
 
@@ -12,7 +13,7 @@ namespace kanegen::gen {
 namespace {
 
 using GiNaC::ex;
-using GiNaC::symbol;
+using GiNaC::realsymbol;
 
 // what an expression may depend on
 enum Dep : unsigned {
@@ -41,9 +42,9 @@ class Builder {
     sys_.source = spec_.file;
     sys_.files = spec_.files;
     static const std::regex id("[A-Za-z_][A-Za-z0-9_]*");
-    if (!std::regex_match(spec_.name, id))
+    if (!std::regex_match(spec_.name, id) || spec_.name == "abi" || spec_.name == "entry_fn")
       throw ModelError(SourceLoc{spec_.file, 1, 1},
-                       fmt::format("model name '{}' is not a C identifier (set name = \"...\")", spec_.name));
+                       fmt::format("model name '{}' is not a usable C identifier (set name = \"...\")", spec_.name));
     declare_scalars();
     declare_places();
     build_tree();
@@ -102,11 +103,56 @@ class Builder {
       }
       throw ModelError(x.loc, fmt::format("{}: cannot parse \"{}\": {}", what, x.text, clean(msg)));
     }
+    check_printable(e, x, what);
     return e;
+  }
+  // only what the code printer has a real-valued C++ form for: real numbers, Pi, + - * / ^ and the
+  // listed functions (their value at numeric arguments real too)
+  void check_printable(const ex& e, const ExprText& x, const std::string& what) {
+    static const std::set<std::string> functions = {"sin",  "cos",  "tan",  "exp",  "log",  "asin", "acos",
+                                                    "atan", "atan2", "sinh", "cosh", "tanh", "abs"};
+    if (GiNaC::is_a<GiNaC::numeric>(e)) {
+      if (!GiNaC::ex_to<GiNaC::numeric>(e).is_real())
+        throw ModelError(x.loc, fmt::format("{}: \"{}\" has the complex number {}", what, x.text, print(e)));
+      return;
+    }
+    if (GiNaC::is_a<GiNaC::symbol>(e)) return;
+    if (GiNaC::is_a<GiNaC::constant>(e)) {
+      if (e.is_equal(GiNaC::Pi)) return;
+      throw ModelError(x.loc, fmt::format("{}: constant '{}' is not supported (only Pi)", what, print(e)));
+    }
+    if (GiNaC::is_a<GiNaC::function>(e)) {
+      std::string name = GiNaC::ex_to<GiNaC::function>(e).get_name();
+      if (!functions.count(name))
+        throw ModelError(x.loc, fmt::format("{}: function '{}' is not supported (sin cos tan exp log sqrt abs asin "
+                                            "acos atan atan2 sinh cosh tanh)", what, name));
+      bool numeric_args = true;
+      for (size_t i = 0; i < e.nops(); ++i) numeric_args = numeric_args && GiNaC::is_a<GiNaC::numeric>(e.op(i).evalf());
+      if (numeric_args) {
+        ex v = e.evalf();
+        if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real())
+          throw ModelError(x.loc, fmt::format("{}: {} is not a real number", what, print(e)));
+      }
+    } else if (!GiNaC::is_a<GiNaC::add>(e) && !GiNaC::is_a<GiNaC::mul>(e) && !GiNaC::is_a<GiNaC::power>(e)) {
+      throw ModelError(x.loc, fmt::format("{}: \"{}\" is not a scalar expression", what, x.text));
+    }
+    for (size_t i = 0; i < e.nops(); ++i) check_printable(e.op(i), x, what);
+    if (GiNaC::is_a<GiNaC::power>(e) && GiNaC::is_a<GiNaC::numeric>(e.op(0)) && GiNaC::is_a<GiNaC::numeric>(e.op(1))) {
+      ex v = e.evalf();
+      if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real())
+        throw ModelError(x.loc, fmt::format("{}: {} is not a real number", what, print(e)));
+    }
+  }
+  static std::string print(const ex& e) {
+    std::ostringstream o;
+    o << e;
+    return o.str();
   }
   static std::string clean(std::string s) {
     static const std::regex prefix("^GiNaC: parse error at line [0-9]+, column [0-9]+: ");
+    static const std::regex suffix(" *\\[GiNaC::.*$");
     s = std::regex_replace(s, prefix, "");
+    s = std::regex_replace(s, suffix, "");
     while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
     return s;
   }
@@ -137,7 +183,7 @@ class Builder {
       declare_symbol(c.name, c.loc, "constant", Dep(0), v);
     }
     for (const auto& p : spec_.parameters) {
-      symbol s(p.name);
+      realsymbol s(p.name);
       declare_symbol(p.name, p.loc, "parameter", kParam, s);
       sys_.p.push_back(s);
       sys_.p_names.push_back(p.name);
@@ -163,7 +209,7 @@ class Builder {
         fixed_value_[c.name] = f->second->value;
         continue;
       }
-      symbol q(c.name), u(c.speed), ud(c.speed + "_dot");
+      realsymbol q(c.name), u(c.speed), ud(c.speed + "_dot");
       declare_symbol(c.name, c.loc, "coordinate", kQ, q);
       declare_symbol(c.speed, c.loc, "speed", kU, u);
       declare_symbol(c.speed + "_dot", c.loc, "acceleration", kUdot, ud);
@@ -177,7 +223,7 @@ class Builder {
       q_index_[c.name] = static_cast<int>(sys_.q.size()) - 1;
     }
     for (const auto& r : spec_.inputs) {
-      symbol s(r.name);
+      realsymbol s(r.name);
       declare_symbol(r.name, r.loc, "input", kInput, s);
       sys_.r.push_back(s);
       sys_.r_names.push_back(r.name);
@@ -186,6 +232,21 @@ class Builder {
       if (fixed.count(c.name)) continue;
       sys_.qdot.push_back(c.qdot.empty() ? ex(sys_.u[q_index_[c.name]])
                                          : parse(c.qdot, kKinematic, fmt::format("qdot of coordinate '{}'", c.name)));
+      // q' = W(q, t) u + g(q, t): linear in the speeds
+      for (const auto& uk : sys_.u)
+        for (const auto& uj : sys_.u)
+          if (sys_.qdot.back().diff(uk).has(uj))
+            throw ModelError(c.qdot.loc, fmt::format("qdot of coordinate '{}' is not linear in the speeds (it has '{}' "
+                                                     "times '{}')", c.name, uk.get_name(), uj.get_name()));
+    }
+    // every speed must move something: else its row of M is zero
+    for (size_t k = 0; k < sys_.u.size(); ++k) {
+      bool used = false;
+      for (const auto& g : sys_.qdot) used = used || g.has(sys_.u[k]);
+      if (!used)
+        throw ModelError(scalar_loc_[sys_.u_names[k]],
+                         fmt::format("speed '{}' appears in no kinematic equation (qdot): it would move nothing",
+                                     sys_.u_names[k]));
     }
     if (spec_.gravity) {
       sys_.gravity = parse3(*spec_.gravity, kStatic, "gravity");
@@ -485,7 +546,7 @@ class Builder {
       }
       // later outputs may use this one by name
       for (size_t i = names_declared_; i < sys_.outputs.size(); ++i) {
-        sys_.outputs[i].sym = symbol(sys_.outputs[i].name);
+        sys_.outputs[i].sym = realsymbol(sys_.outputs[i].name);
         declare_symbol(sys_.outputs[i].name, o.loc, "output", kOutput, sys_.outputs[i].sym, true);
       }
       names_declared_ = sys_.outputs.size();

@@ -3,12 +3,14 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include <unistd.h>
+
 #include <fmt/format.h>
 
 namespace kanegen {
 
 CsvWriter::CsvWriter(const std::string& path, const std::vector<std::string>& columns)
-    : path_(path), tmp_(path + ".partial"), ncol_(columns.size()) {
+    : path_(path), tmp_(fmt::format("{}.partial.{}", path, static_cast<long>(::getpid()))), ncol_(columns.size()) {
   f_ = std::fopen(tmp_.c_str(), "w");
   if (!f_) throw std::runtime_error(fmt::format("{}: cannot write", path));
   std::string h;

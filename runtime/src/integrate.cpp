@@ -1,6 +1,8 @@
 #include "kanegen/integrate.h"
 
 #include <cmath>
+#include <cstdlib>
+#include <string>
 #include <exception>
 #include <stdexcept>
 
@@ -69,7 +71,7 @@ IntegrationStats integrate(const Model& model, const std::vector<double>& q0, co
 
   IntegrationStats stats;
   stats.t_final = t0;
-  bool go = !sample || sample(t0, y, y + nq);
+  bool go = (!sample || sample(t0, y, y + nq)) && t_end > t0;
   // output times as t0 + k*dt_out, so that they do not drift
   for (long k = 1; go; ++k) {
     double tout = std::min(t0 + k * dt_out, t_end);
@@ -77,7 +79,10 @@ IntegrationStats integrate(const Model& model, const std::vector<double>& q0, co
     int flag = CVode(s.mem(), tout, s.vector(), &t, CV_NORMAL);
     if (flag < 0) {
       if (ctx.error) std::rethrow_exception(ctx.error);
-      throw std::runtime_error(fmt::format("CVODE failed at t = {:.9g} (flag {}: {})", t, flag, CVodeGetReturnFlagName(flag)));
+      char* name = CVodeGetReturnFlagName(flag);  // allocated by SUNDIALS
+      std::string text = name ? name : "?";
+      std::free(name);
+      throw std::runtime_error(fmt::format("CVODE failed at t = {:.9g} (flag {}: {})", t, flag, text));
     }
     stats.t_final = t;
     if (sample) go = sample(t, y, y + nq);

@@ -100,6 +100,60 @@ TEST(Codegen, UnrolledCholeskySolveMatchesDenseSolve) {
   }
 }
 
+// compiled code == symbolic evaluation for a model given as text
+void check_text_model(const std::string& text, const std::vector<double>& q, const std::vector<double>& u) {
+  GeneratedModel g = generate_model_from_spec(load_model_spec_from_string(text, "text_model.toml"), "text_model.toml");
+  auto lib = cli::compile_and_load(g.code, g.system.name);
+  Model m(lib->abi());
+  Data d(m);
+  std::vector<double> r(m.nr(), 0.0), p = m.default_parameters();
+  ASSERT_TRUE(forward_dynamics(m, d, 0.2, q.data(), u.data(), r.data(), p.data()));
+  std::vector<double> udot(d.udot.data(), d.udot.data() + m.nu());
+  m.abi().outputs(0.2, q.data(), u.data(), udot.data(), r.data(), p.data(), d.y.data());
+  auto n = testing::evaluate(g.system, g.equations, 0.2, q, u, udot, r, p);
+  for (int i = 0; i < m.nu(); ++i) EXPECT_NEAR(d.F[i], n.F[i], 1e-12 * std::max(1.0, std::fabs(n.F[i])));
+  for (int i = 0; i < m.ny(); ++i)
+    EXPECT_NEAR(d.y[i], n.y[i], 1e-12 * std::max(1.0, std::fabs(n.y[i]))) << m.output_names()[i];
+}
+
+TEST(Codegen, PrinterEdgeCases) {
+  // a quotient inside a denominator (1/(q1/w)); abs, differentiated; names that are C++ keywords or
+  // macros; a description over two lines
+  check_text_model(R"toml(description = """two
+lines"""
+gravity = ["0", "-1", "0"]
+[[parameter]]
+name = "w"
+value = 2.0
+[[parameter]]
+name = "and"
+value = 0.3
+[[parameter]]
+name = "M_PI"
+value = 0.1
+[[coordinate]]
+name = "q1"
+[[body]]
+name = "B"
+mass = "1/w"
+mass_centre = ["abs(q1)*and", "M_PI*q1^3", "0"]
+[[joint]]
+name = "s"
+type = "slider"
+parent = "N"
+child = "B"
+axis = "y"
+coordinate = "q1"
+[[output]]
+name = "inv"
+expr = "1/gravity_energy"
+[[output]]
+name = "ratio"
+expr = "(q1 - w)^(-2)*sqrt(abs(q1))/(and - q1)"
+)toml",
+                   {3.0}, {0.7});
+}
+
 TEST(Codegen, PrintedCodeMatchesSymbolicEquations) {
   for (const char* name : {"pendulum", "double_pendulum", "mass_spring_damper", "rigid_body_3d"}) check_against_symbolic(name);
 }

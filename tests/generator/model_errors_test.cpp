@@ -156,6 +156,25 @@ TEST(ModelErrors, KinematicEquationNotLinearInSpeeds) {
   EXPECT_NE(e.find("qdot of coordinate 'q1' is not linear in the speeds"), std::string::npos) << e;
 }
 
+TEST(ModelErrors, ExpressionsWithoutARealCppForm) {
+  EXPECT_EQ(error_of(replace(kGood, "mass = \"m\"", "mass = \"m*I\"")),
+            "bad.toml:17:8: body 'A' mass: \"m*I\" has the complex number I");
+  EXPECT_EQ(error_of(replace(kGood, "mass = \"m\"", "mass = \"m*acos(2)\"")),
+            "bad.toml:17:8: body 'A' mass: acos(2) is not a real number");
+  EXPECT_EQ(error_of(replace(kGood, "mass = \"m\"", "mass = \"m*sqrt(-1)\"")),
+            "bad.toml:17:8: body 'A' mass: \"m*sqrt(-1)\" has the complex number I");
+  std::string e = error_of(replace(kGood, "mass = \"m\"", "mass = \"m*step(m)\""));
+  EXPECT_NE(e.find("bad.toml:17:8: body 'A' mass: function 'step' is not supported"), std::string::npos) << e;
+  EXPECT_EQ(error_of(replace(kGood, "value = 1.0", "value = inf")), "bad.toml:6:9: parameter 'm': 'value' must be a finite number");
+}
+
+TEST(ModelErrors, SpeedsMustBeLinearAndUsed) {
+  EXPECT_EQ(error_of(replace(kGood, "name = \"q1\"", "name = \"q1\"\nqdot = \"u1^2\"")),
+            "bad.toml:14:8: qdot of coordinate 'q1' is not linear in the speeds (it has 'u1' times 'u1')");
+  EXPECT_EQ(error_of(replace(kGood, "name = \"q1\"", "name = \"q1\"\nqdot = \"0\"")),
+            "bad.toml:13:8: speed 'u1' appears in no kinematic equation (qdot): it would move nothing");
+}
+
 TEST(ModelErrors, WriteLeavesNoPartialOutput) {
   namespace fs = std::filesystem;
   fs::path dir = fs::temp_directory_path() / ("kanegen_no_partial_" + std::to_string(::getpid()));

@@ -191,6 +191,17 @@ mass = "2*m1"
   EXPECT_NEAR(n.M[0], 5.0 * 1.0, 1e-14);  // only m2 (at distance l1) contributes to M11
 }
 
+TEST_F(Overlay, DiamondIncludeAndOwnName) {
+  // a.toml includes b and c, both include base: base is merged once; a variant without a name is
+  // named after its own file, not its base
+  write("b.toml", "include = \"base.toml\"\n");
+  write("c.toml", "include = \"base.toml\"\n");
+  std::string a = write("a.toml", "include = [\"b.toml\", \"c.toml\"]\n");
+  GeneratedModel g = generate_model(a);
+  EXPECT_EQ(g.system.name, "a");
+  EXPECT_EQ(g.system.q.size(), 4u);
+}
+
 TEST_F(Overlay, Errors) {
   std::string dup = write("dup.toml", "include = \"base.toml\"\n[[parameter]]\nname = \"k\"\nvalue = 1.0\n");
   try {

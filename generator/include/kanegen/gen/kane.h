@@ -20,7 +20,7 @@ namespace kanegen::gen {
 
 // z = def, where def uses q, u, t, p, r and earlier intermediates only
 struct Intermediate {
-  GiNaC::symbol sym;
+  GiNaC::realsymbol sym;
   GiNaC::ex def;
 };
 

@@ -66,7 +66,7 @@ struct Spring {  // along the line between points a and b; force on a is -(k*(L 
 
 struct Output {
   std::string name;
-  GiNaC::symbol sym;    // later outputs may refer to this one by name
+  GiNaC::realsymbol sym;  // later outputs may refer to this one by name
   enum class Kind { expr, point_position, point_velocity, point_acceleration, angular_velocity,
                     com_position, com_velocity, com_acceleration, linear_momentum, angular_momentum,
                     kinetic_energy, gravity_energy } kind = Kind::expr;
@@ -79,8 +79,9 @@ struct System {
   std::string name, description, source;
   std::vector<std::string> files;
 
-  GiNaC::symbol t{"t"};
-  std::vector<GiNaC::symbol> q, u, udot, r, p;
+  // every symbol is real (GiNaC's default is complex: d|x|/dx would need conjugate(x))
+  GiNaC::realsymbol t{"t"};
+  std::vector<GiNaC::realsymbol> q, u, udot, r, p;
   std::vector<std::string> q_names, u_names, r_names, p_names, p_units;
   std::vector<double> p_defaults, q_initial, u_initial;
   std::vector<GiNaC::ex> qdot;  // G(q, u, t, p), one per q
@@ -93,7 +94,7 @@ struct System {
   std::vector<Torque> torques;
   std::vector<Spring> springs;
   std::vector<Output> outputs;
-  GiNaC::symbol kinetic_energy{"kinetic_energy"}, gravity_energy{"gravity_energy"};
+  GiNaC::realsymbol kinetic_energy{"kinetic_energy"}, gravity_energy{"gravity_energy"};
 };
 
 // validate the whole model and build its symbolic system; throws ModelError
