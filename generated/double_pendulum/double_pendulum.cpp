@@ -8,7 +8,7 @@
 //   r (0):
 //   p (5): m1 m2 l1 l2 g
 //   y (7): bob1_x bob1_y bob2_x bob2_y kinetic_energy gravity_energy energy
-// source hash: 3eff6673cb9f9a4c
+// source hash: 42d5e8c977832469
 
 #include <cmath>
 
@@ -52,28 +52,11 @@ void mass_matrix_forcing(double t, const double* kg_q, const double* kg_u, const
   kg_M[1] = kg_M[2];
 }
 
-// M (nu*nu, row-major)
+// M (nu*nu, row-major): mass_matrix_forcing at u = 0, r = 0, F discarded
 void mass_matrix(double t, const double* kg_q, const double* kg_p, double* kg_M) {
-  (void)t; (void)kg_q; (void)kg_p;
-  const double q1 = kg_q[0];
-  const double q2 = kg_q[1];
-  const double m1 = kg_p[0];
-  const double m2 = kg_p[1];
-  const double l1 = kg_p[2];
-  const double l2 = kg_p[3];
-  const double z0 = std::sin(q1);
-  const double z1 = z0*l1;
-  const double z2 = std::cos(q1);
-  const double z3 = l1*z2;
-  kg_M[0] = (z1*z1 + z3*z3)*m1 + z3*(z3*m2) + (z1*m2)*z1;
-  const double z4 = q1 - q2;
-  const double z5 = std::cos(-z4);
-  const double z6 = std::sin(-z4);
-  const double z7 = (z0*z5 + z6*z2)*l2;
-  const double z8 = (z6*z0 - z5*z2)*l2;
-  kg_M[2] = (z7*m2)*z1 - (z8*m2)*z3;
-  kg_M[3] = (z7*z7 + z8*z8)*m2;
-  kg_M[1] = kg_M[2];
+  const double kg_zero[2] = {0.0};
+  double kg_F[2];
+  mass_matrix_forcing(t, kg_q, kg_zero, kg_zero, kg_p, kg_M, kg_F);
 }
 
 // qdot (nq) = G(q, u, t, p)
@@ -153,7 +136,7 @@ const double q_initial[] = {0.5, -0.29999999999999999};
 const double u_initial[] = {0, 0};
 
 const kanegen_model_abi model_abi = {
-    KANEGEN_MODEL_ABI_VERSION, "double_pendulum", "models/double_pendulum/double_pendulum.toml", "3eff6673cb9f9a4c",
+    KANEGEN_MODEL_ABI_VERSION, "double_pendulum", "models/double_pendulum/double_pendulum.toml", "42d5e8c977832469",
     2, 2, 0, 5, 7,
     q_names, u_names, input_names, parameter_names, parameter_units, parameter_defaults, output_names,
     q_initial, u_initial, 0,

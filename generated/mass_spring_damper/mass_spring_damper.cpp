@@ -8,7 +8,7 @@
 //   r (1): F_ext
 //   p (4): m k c g
 //   y (6): block_x acceleration kinetic_energy gravity_energy spring_energy energy
-// source hash: 23addc6cf92ddd30
+// source hash: e03a721e436e49ff
 
 #include <cmath>
 
@@ -30,11 +30,11 @@ void mass_matrix_forcing(double t, const double* kg_q, const double* kg_u, const
   kg_F[0] = -(x*k + v*c - F_ext);
 }
 
-// M (nu*nu, row-major)
+// M (nu*nu, row-major): mass_matrix_forcing at u = 0, r = 0, F discarded
 void mass_matrix(double t, const double* kg_q, const double* kg_p, double* kg_M) {
-  (void)t; (void)kg_q; (void)kg_p;
-  const double m = kg_p[0];
-  kg_M[0] = m;
+  const double kg_zero[1] = {0.0};
+  double kg_F[1];
+  mass_matrix_forcing(t, kg_q, kg_zero, kg_zero, kg_p, kg_M, kg_F);
 }
 
 // qdot (nq) = G(q, u, t, p)
@@ -86,7 +86,7 @@ const double q_initial[] = {0.10000000000000001};
 const double u_initial[] = {0};
 
 const kanegen_model_abi model_abi = {
-    KANEGEN_MODEL_ABI_VERSION, "mass_spring_damper", "models/mass_spring_damper/mass_spring_damper.toml", "23addc6cf92ddd30",
+    KANEGEN_MODEL_ABI_VERSION, "mass_spring_damper", "models/mass_spring_damper/mass_spring_damper.toml", "e03a721e436e49ff",
     1, 1, 1, 4, 6,
     q_names, u_names, input_names, parameter_names, parameter_units, parameter_defaults, output_names,
     q_initial, u_initial, 1,

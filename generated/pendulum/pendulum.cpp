@@ -8,7 +8,7 @@
 //   r (0):
 //   p (3): m l g
 //   y (5): bob_x bob_y kinetic_energy gravity_energy energy
-// source hash: 0448f704a80d0a95
+// source hash: 589e470e298b7114
 
 #include <cmath>
 
@@ -33,15 +33,11 @@ void mass_matrix_forcing(double t, const double* kg_q, const double* kg_u, const
   kg_F[0] = z3*((z0*u1*u1*l)*m) - (g*m + (u1*u1*l*z2)*m)*z1;
 }
 
-// M (nu*nu, row-major)
+// M (nu*nu, row-major): mass_matrix_forcing at u = 0, r = 0, F discarded
 void mass_matrix(double t, const double* kg_q, const double* kg_p, double* kg_M) {
-  (void)t; (void)kg_q; (void)kg_p;
-  const double q1 = kg_q[0];
-  const double m = kg_p[0];
-  const double l = kg_p[1];
-  const double z0 = std::sin(q1)*l;
-  const double z1 = l*std::cos(q1);
-  kg_M[0] = (z0*z0 + z1*z1)*m;
+  const double kg_zero[1] = {0.0};
+  double kg_F[1];
+  mass_matrix_forcing(t, kg_q, kg_zero, kg_zero, kg_p, kg_M, kg_F);
 }
 
 // qdot (nq) = G(q, u, t, p)
@@ -97,7 +93,7 @@ const double q_initial[] = {0.5};
 const double u_initial[] = {0};
 
 const kanegen_model_abi model_abi = {
-    KANEGEN_MODEL_ABI_VERSION, "pendulum", "models/pendulum/pendulum.toml", "0448f704a80d0a95",
+    KANEGEN_MODEL_ABI_VERSION, "pendulum", "models/pendulum/pendulum.toml", "589e470e298b7114",
     1, 1, 0, 3, 5,
     q_names, u_names, input_names, parameter_names, parameter_units, parameter_defaults, output_names,
     q_initial, u_initial, 0,

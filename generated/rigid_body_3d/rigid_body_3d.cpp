@@ -8,7 +8,7 @@
 //   r (0):
 //   p (4): m I1 I2 I3
 //   y (8): omega_x omega_y omega_z kinetic_energy energy H_x H_y H_z
-// source hash: e6aaa2ec11c294cd
+// source hash: a518fda24d186d7e
 
 #include <cmath>
 
@@ -110,69 +110,11 @@ void mass_matrix_forcing(double t, const double* kg_q, const double* kg_u, const
   kg_M[5] = kg_M[7];
 }
 
-// M (nu*nu, row-major)
+// M (nu*nu, row-major): mass_matrix_forcing at u = 0, r = 0, F discarded
 void mass_matrix(double t, const double* kg_q, const double* kg_p, double* kg_M) {
-  (void)t; (void)kg_q; (void)kg_p;
-  const double q1 = kg_q[0];
-  const double q2 = kg_q[1];
-  const double q3 = kg_q[2];
-  const double kg_I1 = kg_p[1];
-  const double kg_I2 = kg_p[2];
-  const double kg_I3 = kg_p[3];
-  const double z0 = std::sin(q3);
-  const double z1 = std::cos(q1);
-  const double z2 = std::cos(q3);
-  const double z3 = std::sin(q1);
-  const double z4 = std::sin(q2);
-  const double z5 = z3*z4;
-  const double z6 = z0*z1 + z2*z5;
-  const double z7 = std::cos(q2);
-  const double z8 = z2*z7;
-  const double z9 = z3*z7;
-  const double z10 = z0*z5 - z2*z1;
-  const double z11 = z0*z7;
-  const double z12 = z6*z8*kg_I1 - z4*kg_I3*z9 + z10*z11*kg_I2;
-  const double z13 = z2/z7;
-  const double z14 = z13*z7;
-  const double z15 = z0*z0 + z14*z2;
-  const double z16 = z4*z13 - z4*z2/z7;
-  const double z17 = z0*z2;
-  const double z18 = z17 - z0*z14;
-  const double z19 = z8*z15 + z16*z4 - z11*z18;
-  const double z20 = z10*z10*kg_I2 + kg_I3*z9*z9 + z6*z6*kg_I1;
-  const double z21 = z6*z15 - z16*z9 - z10*z18;
-  const double z22 = z4*z1;
-  const double z23 = z3*z0 - z2*z22;
-  const double z24 = z0*z22 + z3*z2;
-  const double z25 = z7*z1;
-  const double z26 = z23*z15 + z24*z18 + z16*z25;
-  const double z27 = z6*z23*kg_I1 - z10*z24*kg_I2 - kg_I3*z25*z9;
-  const double z28 = z12*z19 + z20*z21 + z26*z27;
-  const double z29 = z23*z23*kg_I1 + z24*z24*kg_I2 + kg_I3*z25*z25;
-  const double z30 = z4*kg_I3*z25 - z11*z24*kg_I2 + z23*z8*kg_I1;
-  const double z31 = z29*z26 + z30*z19 + z27*z21;
-  const double z32 = z11*z11*kg_I2 + z4*z4*kg_I3 + z8*z8*kg_I1;
-  const double z33 = z19*z32 + z12*z21 + z30*z26;
-  kg_M[0] = z28*z21 + z26*z31 + z33*z19;
-  const double z34 = z0/z7;
-  const double z35 = z34*z4 - z0*z4/z7;
-  const double z36 = z34*z7;
-  const double z37 = z17 - z2*z36;
-  const double z38 = z2*z2 + z0*z36;
-  const double z39 = z35*z9 + z37*z6 - z10*z38;
-  const double z40 = z37*z8 - z11*z38 - z4*z35;
-  const double z41 = z25*z35 - z24*z38 - z37*z23;
-  kg_M[3] = z28*z39 + z33*z40 - z41*z31;
-  const double z42 = z30*z41 - z40*z32 - z12*z39;
-  const double z43 = z12*z40 + z20*z39 - z41*z27;
-  const double z44 = z27*z39 - z41*z29 + z30*z40;
-  kg_M[4] = -(z42*z40 - z43*z39 + z44*z41);
-  kg_M[6] = -(z28*z9 - z33*z4 - z31*z25);
-  kg_M[7] = -(z4*z42 - z44*z25 + z43*z9);
-  kg_M[8] = (z20*z9 - z27*z25 - z12*z4)*z9 + (z29*z25 + z30*z4 - z27*z9)*z25 + z4*(z4*z32 - z12*z9 + z30*z25);
-  kg_M[1] = kg_M[3];
-  kg_M[2] = kg_M[6];
-  kg_M[5] = kg_M[7];
+  const double kg_zero[3] = {0.0};
+  double kg_F[3];
+  mass_matrix_forcing(t, kg_q, kg_zero, kg_zero, kg_p, kg_M, kg_F);
 }
 
 // qdot (nq) = G(q, u, t, p)
@@ -279,7 +221,7 @@ const double q_initial[] = {0.10000000000000001, 0.20000000000000001, 0.29999999
 const double u_initial[] = {0.10000000000000001, 0.20000000000000001, 2};
 
 const kanegen_model_abi model_abi = {
-    KANEGEN_MODEL_ABI_VERSION, "rigid_body_3d", "models/rigid_body_3d/rigid_body_3d.toml", "e6aaa2ec11c294cd",
+    KANEGEN_MODEL_ABI_VERSION, "rigid_body_3d", "models/rigid_body_3d/rigid_body_3d.toml", "a518fda24d186d7e",
     3, 3, 0, 4, 8,
     q_names, u_names, input_names, parameter_names, parameter_units, parameter_defaults, output_names,
     q_initial, u_initial, 0,

@@ -652,7 +652,6 @@ class Emitter {
 
     std::set<std::string> y_leaves;
     std::string mf = function_body(mf_targets);
-    std::string m = function_body(m_targets);
     std::string g = function_body(g_targets);
     std::string y = function_body(y_targets, &y_leaves);
     bool need_udot = false;
@@ -685,9 +684,12 @@ class Emitter {
     src << "void mass_matrix_forcing(double t, const double* kg_q, const double* kg_u, const double* kg_r,\n"
            "                         const double* kg_p, double* kg_M, double* kg_F) {\n";
     src << "  (void)t; (void)kg_q; (void)kg_u; (void)kg_r; (void)kg_p;\n" << mf << "}\n\n";
-    src << "// M (nu*nu, row-major)\n";
+    // M does not depend on u or r: the combined function at u = 0, r = 0 (one copy of the M code)
+    src << "// M (nu*nu, row-major): mass_matrix_forcing at u = 0, r = 0, F discarded\n";
     src << "void mass_matrix(double t, const double* kg_q, const double* kg_p, double* kg_M) {\n";
-    src << "  (void)t; (void)kg_q; (void)kg_p;\n" << m << "}\n\n";
+    src << fmt::format("  const double kg_zero[{}] = {{0.0}};\n  double kg_F[{}];\n", std::max<size_t>(1, std::max(nu, nr)),
+                       nu);
+    src << "  mass_matrix_forcing(t, kg_q, kg_zero, kg_zero, kg_p, kg_M, kg_F);\n}\n\n";
     src << "// qdot (nq) = G(q, u, t, p)\n";
     src << "void kinematics(double t, const double* kg_q, const double* kg_u, const double* kg_p, double* kg_qdot) {\n";
     src << "  (void)t; (void)kg_q; (void)kg_u; (void)kg_p;\n" << g << "}\n\n";

@@ -83,6 +83,10 @@ TEST(Codegen, UnrolledCholeskySolveMatchesDenseSolve) {
       for (auto& x : u) x = U(rng);
       m.abi().mass_matrix_forcing(0, q.data(), u.data(), r.data(), p.data(), d.M.data(), d.F.data());
       Eigen::MatrixXd M = d.M;
+      // the M-only entry point gives the same M
+      std::vector<double> M_only(m.nu() * m.nu());
+      m.abi().mass_matrix(0, q.data(), p.data(), M_only.data());
+      for (int k = 0; k < m.nu() * m.nu(); ++k) ASSERT_EQ(M_only[k], d.M.data()[k]) << name << " " << k;
       Eigen::VectorXd want = M.llt().solve(d.F), got = d.F;
       ASSERT_EQ(m.abi().solve_mass_matrix(d.M.data(), got.data()), 0);
       worst = std::max(worst, backward(M, got, d.F));
