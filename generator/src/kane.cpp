@@ -100,15 +100,8 @@ class KanesMethod {
     GiNaC::exmap zero_u;
     for (const auto& u : s_.u) zero_u[u] = 0;
     for (size_t i = 0; i < nq_; ++i) {
-      for (size_t k = 0; k < nu_; ++k) {
-        ex w = s_.qdot[i].diff(s_.u[k]);
-        for (const auto& u : s_.u)
-          if (w.has(u))
-            throw ModelError(SourceLoc{s_.source, 0, 0},
-                             fmt::format("qdot of coordinate '{}' is not linear in the speeds (it has '{}' times '{}')",
-                                         s_.q_names[i], s_.u_names[k], u.get_name()));
-        W_[i][k] = w;
-      }
+      // linearity in u was checked with the model's locations (build_system)
+      for (size_t k = 0; k < nu_; ++k) W_[i][k] = s_.qdot[i].diff(s_.u[k]);
       g_[i] = s_.qdot[i].subs(zero_u);
     }
   }

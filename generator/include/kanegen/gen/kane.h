@@ -32,8 +32,8 @@ struct Equations {
   std::vector<GiNaC::ex> outputs;           // ny
 };
 
-// Kane's method for a holonomic system with independent speeds (q' linear in u); throws ModelError
-// when the kinematic equations are not linear in the speeds
+// Kane's method for a holonomic system with independent speeds (q' linear in u, which
+// build_system has checked)
 Equations kanes_method(const System& system);
 
 }  // namespace kanegen::gen
