@@ -106,14 +106,45 @@ ModelState touchdown_state(const Model& m, const std::vector<double>& p, const T
     e.run(s.q, s.u);
     return e.out("pop1_y") - e.out("pop3_y") - td.toe_clearance_m;
   };
-  double x = -thetarfoot;
-  for (int it = 0; it < 50; ++it) {
-    const double f = rise(x), h = 1e-7, d = (rise(x + h) - f) / h;
-    if (std::fabs(f) < 1e-13) break;
-    if (d == 0 || !std::isfinite(d)) throw std::runtime_error("touchdown_state: MTP angle iteration failed");
-    x -= f / d;
+  auto toe_anterior = [&](double x) {
+    s.q[i22] = x;
+    e.run(s.q, s.u);
+    return e.out("pop1_x") > e.out("pop3_x");
+  };
+  // rise(x) has two roots per turn (forefoot pointing forward or back): bracket the one with the
+  // toe anterior of the MTP on a grid over (-pi, pi], then bisect (q22 stays in (-pi, pi])
+  constexpr int kGrid = 720;
+  double lo = 0, hi = 0;
+  bool found = false;
+  double x0 = -kPi, f0 = rise(x0);
+  for (int k = 1; k <= kGrid && !found; ++k) {
+    const double x1 = -kPi + 2 * kPi * k / kGrid, f1 = rise(x1);
+    if ((f0 <= 0) != (f1 <= 0) && toe_anterior(0.5 * (x0 + x1))) {
+      lo = x0;
+      hi = x1;
+      found = true;
+    }
+    x0 = x1;
+    f0 = f1;
   }
+  if (!found)
+    throw std::runtime_error(fmt::format("touchdown_state: no MTP angle puts the toe {} m above the MTP",
+                                         td.toe_clearance_m));
+  const bool lo_below = rise(lo) <= 0;
+  for (int it = 0; it < 100 && hi - lo > 1e-15; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    ((rise(mid) <= 0) == lo_below ? lo : hi) = mid;
+  }
+  const double x = 0.5 * (lo + hi);
   rise(x);
+  // the forefoot at most 90 deg from the sole line (q22 = -thetarfoot: in line): beyond that the
+  // posture has the rear foot past vertical, which no landing has
+  const double toe_from_sole = x + thetarfoot;
+  if (std::fabs(toe_from_sole) > kPi / 2)
+    throw std::runtime_error(fmt::format(
+        "touchdown posture (hip {:g}, knee {:g}, ankle {:g} deg) tilts the sole {:.0f} deg from the flat forefoot "
+        "(more than 90)",
+        td.hip_flexion_deg, td.knee_flexion_deg, td.ankle_plantar_flexion_deg, std::fabs(toe_from_sole) / kDeg));
   // toe at x = 0 (anterior), MTP at height 0
   set(m, s.q, "q1", 0.0, false);
   set(m, s.q, "q2", 0.0, false);

@@ -34,6 +34,51 @@ ModelState thesis_state(const Model& m, const DropJumpSetup& s, double lift) {
   return st;
 }
 
+// the touchdown state over a grid of postures: the forefoot points forward from the MTP with the toe
+// 3 mm above it, the MTP on the ground and q22 in (-pi, pi]; postures it cannot build are refused
+// with a message, never built on the other root (the forefoot pointing back) or 2 pi away (which
+// once gave e^72 N m of passive MTP torque at (10, 40, 35) deg)
+TEST(TouchdownState, ForefootPointsForwardOverAPostureGrid) {
+  const Model m(kanegen_model_drop_jump_compliant());
+  const DropJumpSetup s = thesis_setup(m);
+  const TouchdownPosture base = load_touchdown(kData + "/touchdown.toml");
+  DropJumpRhs rhs(m, s, DropJumpOptions{});
+  int built = 0, refused = 0;
+  for (double hip : {10.0, 30.0, 50.0})
+    for (double knee : {10.0, 20.0, 40.0, 50.0})
+      for (double ankle : {-5.0, 15.0, 35.0}) {
+        TouchdownPosture td = base;
+        td.hip_flexion_deg = hip;
+        td.knee_flexion_deg = knee;
+        td.ankle_plantar_flexion_deg = ankle;
+        ModelState st;
+        try {
+          st = touchdown_state(m, s.p, td);
+        } catch (const std::runtime_error& e) {
+          EXPECT_NE(std::string(e.what()).find("touchdown"), std::string::npos) << e.what();
+          ++refused;
+          continue;
+        }
+        ++built;
+        std::vector<double> y(rhs.size(), 0.0);
+        std::copy(st.q.begin(), st.q.end(), y.begin());
+        std::copy(st.u.begin(), st.u.end(), y.begin() + m.nq());
+        std::array<biomech::PointState, 3> ps;
+        rhs.points(0.0, y.data(), ps);
+        const double q22 = st.q[m.q_index("q22")];
+        SCOPED_TRACE(testing::Message() << "hip " << hip << " knee " << knee << " ankle " << ankle << " q22 " << q22);
+        EXPECT_GT(q22, -M_PI);
+        EXPECT_LE(q22, M_PI);
+        EXPECT_NEAR(ps[0].y, 0.0, 1e-12);           // toe at x = 0
+        EXPECT_NEAR(ps[1].z, 0.0, 1e-12);           // MTP on the ground
+        EXPECT_NEAR(ps[0].z - ps[1].z, td.toe_clearance_m, 1e-12);
+        EXPECT_GT(ps[0].y, ps[1].y);                // the toe anterior of the MTP
+        EXPECT_GE(ps[2].z, 0.0);                    // the heel not below ground
+      }
+  EXPECT_GT(built, 20);
+  EXPECT_GT(refused, 0);
+}
+
 // contact flags of a synthetic trajectory: z(t) for each point, sampled every 1 ms
 TEST(Takeoff, SyntheticTrajectory) {
   // contact 0-50 ms, a 20 ms flight, contact to 0.312 s with the heel lifting at 0.25 s, then flight
