@@ -110,13 +110,9 @@ Case measure(const std::string& name, const std::string& toml, int repeats, cons
 Case measure_simulation(const std::string& name, const kanegen::Model& m, int repeats) {
   using namespace kanegen;
   const std::string data = std::string(KANEGEN_SOURCE_DIR) + "/models/drop_jump/data/";
-  simulate::DropJumpSetup setup;
-  setup.generators = biomech::load_torque_generators(data + "torque_generators.toml");
-  setup.activations = biomech::load_activations(data + "activation_appendix5.toml", setup.generators);
-  setup.contact = biomech::load_ground_contact(data + "ground_contact.toml");
+  // the setup of examples/thesis (passive moments of both legs included)
+  simulate::DropJumpSetup setup = simulate::load_thesis_setup(data, m);
   const simulate::TouchdownPosture td = simulate::load_touchdown(data + "touchdown.toml");
-  setup.p = m.default_parameters();
-  simulate::set_table_7_10(m, setup.p);
   simulate::DropJumpOptions opt;
   Case c;
   c.name = name;

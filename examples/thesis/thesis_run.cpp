@@ -31,10 +31,10 @@ void write(const fs::path& dir, const simulate::DropJumpResult& r) {
 
 void print(const char* label, const simulate::DropJumpResult& r) {
   std::printf("%s: take-off %s at %.4f s, jump height %.4f m (CoM %.4f m, vy %.3f m/s; standing CoM %.4f m), "
-              "peak GRFz %.0f N at %.4f s, flight before 0.2 s %.4f s (%d), %ld RHS, %ld steps, %ld events, %ld solver restarts, %.3f s\n",
+              "peak GRFz %.0f N at %.4f s, flight before 0.2 s %.4f s (%d), %ld RHS, %ld steps, %ld events (%ld clamp events suspended), %ld solver restarts, %.3f s\n",
               label, r.taken_off ? "yes" : "NO", r.contact_time_s, r.jump_height_m, r.takeoff_com_height_m,
               r.takeoff_com_vy, r.standing_com_height_m, r.peak_grf_vertical_N, r.time_of_peak_grf_s,
-              r.flight_time_before_min_s, r.flights_before_min, r.rhs_evaluations, r.steps, r.events, r.solver_restarts, r.wall_time_s);
+              r.flight_time_before_min_s, r.flights_before_min, r.rhs_evaluations, r.steps, r.events, r.clamp_events_suspended, r.solver_restarts, r.wall_time_s);
 }
 
 }  // namespace
@@ -46,12 +46,6 @@ int main(int argc, char** argv) {
   }
   try {
     const fs::path data = argv[1], out = argv[2];
-    simulate::DropJumpSetup setup;
-    setup.generators = biomech::load_torque_generators((data / "torque_generators.toml").string());
-    setup.activations = biomech::load_activations((data / "activation_appendix5.toml").string(), setup.generators);
-    setup.contact = biomech::load_ground_contact((data / "ground_contact.toml").string());
-    // passive moments (one leg, Riener & Edrich) summed over both legs like the generators
-    setup.passive.bilateral_factor = setup.generators.bilateral_factor;
     const simulate::TouchdownPosture td = simulate::load_touchdown((data / "touchdown.toml").string());
     simulate::DropJumpOptions opt;  // direct formulation, BDF rtol 1e-6, 1 ms output, take-off after 0.2 s
     for (int i = 3; i < argc; ++i) {
@@ -67,15 +61,12 @@ int main(int argc, char** argv) {
     }
 
     Model compliant(kanegen_model_drop_jump_compliant()), pin(kanegen_model_drop_jump_pin());
-    setup.p = compliant.default_parameters();
-    simulate::set_table_7_10(compliant, setup.p);
+    simulate::DropJumpSetup setup = simulate::load_thesis_setup(data.string(), compliant);
     const auto rc = run(compliant, setup, td, opt);
     print("compliant", rc);
     write(out / "compliant", rc);
 
-    simulate::DropJumpSetup setup_pin = setup;
-    setup_pin.p = pin.default_parameters();
-    simulate::set_table_7_10(pin, setup_pin.p);
+    simulate::DropJumpSetup setup_pin = simulate::load_thesis_setup(data.string(), pin);
     const auto rp = run(pin, setup_pin, td, opt);
     print("pin", rp);
     write(out / "pin", rp);

@@ -23,6 +23,12 @@ double vertical_force_unclamped(const ContactVertical& v, const ContactOptions& 
   return -(v.k1 * z + v.k2 * nonlinear(opt.nonlinear, z)) + damp;
 }
 
+double clamp_smooth(double rz, double w) noexcept {
+  if (rz <= 0) return 0.0;
+  if (w <= 0 || rz >= w) return w > 0 ? rz - 0.5 * w : rz;
+  return rz * rz / (2 * w);
+}
+
 ContactForce ground_contact_mcerlain_naylor2017(const ContactVertical& v, const ContactHorizontal& h,
                                                 const ContactOptions& opt, const PointState& s,
                                                 const ContactAnchor& anchor) noexcept {
@@ -30,7 +36,7 @@ ContactForce ground_contact_mcerlain_naylor2017(const ContactVertical& v, const 
   // no force while the point is at or above the ground (§5.4.4)
   if (s.z >= 0) return f;
   double rz = vertical_force_unclamped(v, opt, s);
-  if (opt.clamp_vertical_nonnegative && rz < 0) rz = 0;
+  if (opt.clamp_vertical_nonnegative) rz = clamp_smooth(rz, opt.clamp_smoothing_N);
   f.fz = rz;
   // horizontal force, eq 5.4: spring about the touchdown anchor, scaled by R_z
   if (anchor.touched) {

@@ -278,7 +278,7 @@ FootContactParams parse_ground_contact(const std::string& text, const std::strin
   // formulation options (defaults as in ContactOptions)
   if (top.has("options")) {
     Fields o(top.table("options"), name, "[options]");
-    o.only({"nonlinear", "damping", "clamp_vertical_nonnegative", "reanchor_each_touch"});
+    o.only({"nonlinear", "damping", "clamp_vertical_nonnegative", "clamp_smoothing_N", "reanchor_each_touch"});
     if (o.has("nonlinear")) {
       const std::string s = o.string("nonlinear");
       if (s == "x_abs_x") p.options.nonlinear = NonlinearTerm::x_abs_x;
@@ -293,6 +293,10 @@ FootContactParams parse_ground_contact(const std::string& text, const std::strin
       else o.error("damping", fmt::format("unknown damping '{}' (text, listing)", s));
     }
     p.options.clamp_vertical_nonnegative = o.boolean_or("clamp_vertical_nonnegative", true);
+    if (o.has("clamp_smoothing_N")) {
+      p.options.clamp_smoothing_N = o.number("clamp_smoothing_N");
+      if (!(p.options.clamp_smoothing_N >= 0)) o.error("clamp_smoothing_N", "must be >= 0 (N)");
+    }
     p.reanchor_each_touch = o.boolean_or("reanchor_each_touch", false);
   }
   return p;

@@ -77,7 +77,8 @@ void DropJumpRhs::point_heights(double t, const double* y, double* z) noexcept {
     // the clamp of the vertical force (N / 1000 in contact; +1 above ground): where it switches on
     // or off the force's slope jumps, so the integration restarts there
     const biomech::ContactVertical& v = i == kHeel ? setup_.contact.heel : setup_.contact.toe_mtp;
-    z[4 + i] = (opt_.contact && setup_.contact.options.clamp_vertical_nonnegative && s[i].z < 0)
+    z[4 + i] = (opt_.contact && setup_.contact.options.clamp_vertical_nonnegative &&
+                setup_.contact.options.clamp_smoothing_N == 0 && s[i].z < 0 && clamp_root_on_[i])
                    ? biomech::vertical_force_unclamped(v, setup_.contact.options, s[i]) * 1e-3
                    : 1.0;
   }
@@ -337,6 +338,10 @@ DropJumpResult simulate_drop_jump(const Model& model, const DropJumpSetup& setup
     res.newton_iterations += nni;
     res.error_test_failures += netf;
   };
+  constexpr int kClampBurst = 4;
+  constexpr double kClampBurstWindow = 1e-4;  // s
+  std::array<int, 3> clamp_burst{};
+  std::array<double, 3> clamp_last{-1, -1, -1};
   observe(0.0, true);
   double t = 0, last_restart_t = -1;
   bool done = false;
@@ -367,6 +372,25 @@ DropJumpResult simulate_drop_jump(const Model& model, const DropJumpSetup& setup
       int found[7] = {0, 0, 0, 0, 0, 0, 0};
       CVodeGetRootInfo(s.mem(), found);
       rhs.points(t, y, ps);
+      // the clamp of a point's vertical force can chatter: where the damper would pull (the point
+      // rising at about (k1 + k2|z|)/c with the body's free motion slower), the force slides along
+      // zero and every step crosses it. After kClampBurst clamp events within kClampBurstWindow the
+      // point's clamp event is switched off (CVODE steps over the kink as it did before the clamp
+      // was an event) until that point's next touchdown or lift-off.
+      for (int i = 0; i < 3; ++i) {
+        if (found[4 + i] != 0) {
+          clamp_burst[i] = t - clamp_last[i] < kClampBurstWindow ? clamp_burst[i] + 1 : 1;
+          clamp_last[i] = t;
+          if (clamp_burst[i] >= kClampBurst) {
+            rhs.set_clamp_event(i, false);
+            ++res.clamp_events_suspended;
+          }
+        }
+        if (found[i] != 0) {
+          rhs.set_clamp_event(i, true);
+          clamp_burst[i] = 0;
+        }
+      }
       for (int i = 0; i < 3; ++i) {
         if (found[i] < 0) {  // height decreasing through 0: touchdown
           contact[i] = true;
@@ -447,6 +471,19 @@ std::string summary_json(const DropJumpResult& r) {
       num(a[0]), num(a[1]), num(a[2]), num(a[3]), num(a[4]));
   s += fmt::format("  \"rhs_evaluations\": {},\n", r.rhs_evaluations);
   s += fmt::format("  \"wall_time_s\": {}\n}}\n", num(r.wall_time_s));
+  return s;
+}
+
+DropJumpSetup load_thesis_setup(const std::string& data_dir, const Model& model) {
+  const std::string d = data_dir + "/";
+  DropJumpSetup s;
+  s.generators = biomech::load_torque_generators(d + "torque_generators.toml");
+  s.activations = biomech::load_activations(d + "activation_appendix5.toml", s.generators);
+  s.contact = biomech::load_ground_contact(d + "ground_contact.toml");
+  // Riener & Edrich's moments are one leg's, like the generators' (docs/biomech.md "Both legs")
+  s.passive.bilateral_factor = s.generators.bilateral_factor;
+  s.p = model.default_parameters();
+  set_table_7_10(model, s.p);
   return s;
 }
 

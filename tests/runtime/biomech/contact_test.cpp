@@ -131,3 +131,29 @@ TEST(GroundContact, ClampAndUnclampedForce) {
   EXPECT_LT(vertical_force_unclamped(kToe, opt, {0.0, z, 0.0, 0.3}), 0.0);
   EXPECT_EQ(ground_contact_mcerlain_naylor2017(kToe, kHor, opt, {0.0, z, 0.0, 0.3}, anchor).fz, 0.0);
 }
+
+// the C1 ramp clamp: 0 below 0, within w/2 of max(R, 0), value and slope continuous at 0 and w
+TEST(GroundContact, SmoothClampIsC1AndNearTheExactClamp) {
+  const double w = 1.0, h = 1e-7;
+  for (double r : {-100.0, -1e-3, 0.0, 1e-3, 0.3, 0.999, 1.0, 1.5, 100.0, 1e4}) {
+    EXPECT_GE(clamp_smooth(r, w), 0.0);
+    EXPECT_LE(std::fabs(clamp_smooth(r, w) - std::max(r, 0.0)), 0.5 * w + 1e-15) << r;
+  }
+  EXPECT_EQ(clamp_smooth(-1.0, w), 0.0);
+  EXPECT_DOUBLE_EQ(clamp_smooth(0.5, w), 0.125);      // R^2 / 2w
+  EXPECT_DOUBLE_EQ(clamp_smooth(3.0, w), 2.5);        // R - w/2
+  for (double knot : {0.0, w}) {
+    EXPECT_NEAR(clamp_smooth(knot - h, w), clamp_smooth(knot + h, w), 2.1 * h);  // continuous
+    const double left = (clamp_smooth(knot - h, w) - clamp_smooth(knot - 2 * h, w)) / h;
+    const double right = (clamp_smooth(knot + 2 * h, w) - clamp_smooth(knot + h, w)) / h;
+    EXPECT_NEAR(left, right, 1e-5) << knot;         // slope continuous (0 at 0, 1 at w)
+  }
+  EXPECT_EQ(clamp_smooth(-1.0, 0.0), 0.0);            // w = 0: the exact clamp
+  EXPECT_EQ(clamp_smooth(0.25, 0.0), 0.25);
+  // the contact force uses it
+  ContactOptions opt;
+  opt.clamp_smoothing_N = w;
+  const PointState s{0.0, -0.01, 0.0, 0.0};
+  const double raw = vertical_force_unclamped(kToe, opt, s);
+  EXPECT_NEAR(ground_contact_mcerlain_naylor2017(kToe, kHor, opt, s, ContactAnchor{}).fz, raw - 0.5 * w, 1e-9);
+}

@@ -17,16 +17,7 @@ namespace {
 
 const std::string kData = KANEGEN_DROP_JUMP_DATA;
 
-DropJumpSetup thesis_setup(const Model& m) {
-  DropJumpSetup s;
-  s.generators = biomech::load_torque_generators(kData + "/torque_generators.toml");
-  s.activations = biomech::load_activations(kData + "/activation_appendix5.toml", s.generators);
-  s.contact = biomech::load_ground_contact(kData + "/ground_contact.toml");
-  s.passive.bilateral_factor = s.generators.bilateral_factor;  // as examples/thesis
-  s.p = m.default_parameters();
-  set_table_7_10(m, s.p);
-  return s;
-}
+DropJumpSetup thesis_setup(const Model& m) { return load_thesis_setup(kData, m); }
 
 ModelState thesis_state(const Model& m, const DropJumpSetup& s, double lift) {
   ModelState st = touchdown_state(m, s.p, load_touchdown(kData + "/touchdown.toml"));
@@ -308,6 +299,30 @@ TEST(DropJump, SecondOrderSolverMatchesDenseLu) {
     EXPECT_NEAR(ra.rows[k][ik], rb.rows[k][ik], 1e-4) << "t = " << ra.rows[k][0];
     EXPECT_NEAR(ra.rows[k][ifz], rb.rows[k][ifz], 1e-3 * (100 + std::abs(rb.rows[k][ifz]))) << "t = " << ra.rows[k][0];
   }
+}
+
+// the 1 N C1 ramp clamp of the data file against the exact clamp with its switching events (a second
+// formulation of the same contact): the pin thesis run, whose toe slides along the clamp late in
+// contact, agrees in take-off, jump height and the CoM velocity at every sample
+TEST(DropJump, SmoothClampMatchesExactClampWithEvents) {
+  const Model m(kanegen_model_drop_jump_pin());
+  DropJumpSetup smooth = thesis_setup(m);
+  ASSERT_EQ(smooth.contact.options.clamp_smoothing_N, 1.0);  // models/drop_jump/data/ground_contact.toml
+  DropJumpSetup exact = smooth;
+  exact.contact.options.clamp_smoothing_N = 0.0;
+  const ModelState st = thesis_state(m, smooth, 0.0);
+  const DropJumpResult rs = simulate_drop_jump(m, smooth, st), re = simulate_drop_jump(m, exact, st);
+  ASSERT_TRUE(rs.taken_off);
+  ASSERT_TRUE(re.taken_off);
+  EXPECT_NEAR(rs.contact_time_s, re.contact_time_s, 1e-3);
+  EXPECT_NEAR(rs.jump_height_m, re.jump_height_m, 1e-3);
+  const std::size_t ivy = col(rs, "com_vy_m_s"), ifz = col(rs, "grf_z_N");
+  const std::size_t n = std::min(rs.rows.size(), re.rows.size()) - 1;  // the take-off rows may differ in time
+  for (std::size_t k = 0; k < n; ++k) {
+    EXPECT_NEAR(rs.rows[k][ivy], re.rows[k][ivy], 1e-3) << "t = " << rs.rows[k][0];
+    EXPECT_NEAR(rs.rows[k][ifz], re.rows[k][ifz], 5 + 1e-3 * std::abs(re.rows[k][ifz])) << "t = " << rs.rows[k][0];
+  }
+  EXPECT_GT(re.events, rs.events);  // the exact clamp's switching points are events
 }
 
 // what the thesis run should show and does not yet (docs/simulation.md): the model leaves the ground

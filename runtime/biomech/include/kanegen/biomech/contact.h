@@ -30,7 +30,15 @@ struct ContactOptions {
   // the ground cannot pull: R_z = max(R_z, 0). The text is silent; without it eq 5.3's damping term
   // pulls a point down while it rises out of the ground (Table 7.10: c_z = 3.8e6)
   bool clamp_vertical_nonnegative = true;
+  // 0: the clamp is max(R_z, 0), with its switching points located as events by the driver. w > 0:
+  // the C1 ramp clamp_smooth(R_z, w) instead (0 below 0, R^2 / 2w up to w, R - w/2 above; at most
+  // w/2 from the exact clamp), with no events: where the clamp slides along zero (a point rising
+  // out of the ground at about (k1 + k2|z|)/c) a kink in the force's slope makes BDF step in 1e-8 s.
+  double clamp_smoothing_N = 0;
 };
+
+// the clamp of R_z (N) to >= 0: exact for w = 0, else the C1 ramp above
+double clamp_smooth(double rz, double w) noexcept;
 
 // a point's global state: position (m) and velocity (m/s)
 struct PointState { double y = 0, z = 0, ydot = 0, zdot = 0; };

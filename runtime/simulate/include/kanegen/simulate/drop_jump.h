@@ -130,6 +130,8 @@ class DropJumpRhs {
   // event functions at y: z[0..2] heights of toe, MTP, heel (m); z[3] = t - t_min; z[4..6] the
   // unclamped vertical contact forces (kN) where a point is below ground, else 1. noexcept.
   void point_heights(double t, const double* y, double* z) noexcept;
+  // switch point i's clamp event z[4 + i] off (it then reads 1) or back on
+  void set_clamp_event(int i, bool on) noexcept { clamp_root_on_[i] = on; }
   // point states at y (positions/velocities from the outputs)
   void points(double t, const double* y, std::array<biomech::PointState, 3>& s) noexcept;
   // inputs r (nr) computed by the last evaluate()
@@ -155,6 +157,7 @@ class DropJumpRhs {
   std::array<int, 6> iq_{}, iu_{}, itau_{};
   std::array<int, 3> ipx_{}, ipy_{}, ivx_{}, ivy_{}, iry_{}, irz_{};
   std::array<biomech::ContactAnchor, 3> anchors_{};
+  std::array<bool, 3> clamp_root_on_{true, true, true};
   long evaluations_ = 0;
 };
 
@@ -178,6 +181,7 @@ struct DropJumpResult {
   long rhs_evaluations = 0, steps = 0, events = 0;
   // solver work (summed over the restarts at events): Jacobians, Newton iterations, error-test failures
   long jacobians = 0, newton_iterations = 0, error_test_failures = 0;
+  long clamp_events_suspended = 0;  // chattering clamp events switched off (drop_jump.cpp)
   long solver_restarts = 0;  // restarts after repeated CVODE failures (DropJumpOptions::max_restarts)
   double wall_time_s = 0;
   double first_touchdown_s = 0;       // first time a point was in contact (0 for the thesis start)
@@ -192,6 +196,12 @@ DropJumpResult simulate_drop_jump(const Model& model, const DropJumpSetup& setup
 void write_csv(const DropJumpResult& result, const std::string& path);
 // the issue-4 item-7 summary.json (keys absent from the pin model omitted)
 std::string summary_json(const DropJumpResult& result);
+
+// the thesis drop jump's setup from a data directory (models/drop_jump/data): torque_generators.toml,
+// activation_appendix5.toml, ground_contact.toml, the passive moments summed over both legs like the
+// generators (bilateral_factor), and the model's default parameters with Table 7.10 (set_table_7_10).
+// Throws std::runtime_error "file: what" on bad data.
+DropJumpSetup load_thesis_setup(const std::string& data_dir, const Model& model);
 
 // Table 7.10 matched viscoelastic parameters of the model springs, set by name where the model has
 // them (the pin model lacks the joint springs)
