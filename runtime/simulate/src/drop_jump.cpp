@@ -348,6 +348,8 @@ DropJumpResult simulate_drop_jump(const Model& model, const DropJumpSetup& setup
   for (long k = 1; !done; ++k) {
     const double tout = std::min(k * opt.dt_out, opt.t_end);
     for (;;) {
+      // stop at the output time: samples are accepted steps, not interpolants of a longer step
+      cvode_check(CVodeSetStopTime(s.mem(), tout), "CVodeSetStopTime");
       const int flag = CVode(s.mem(), tout, s.vector(), &t, CV_NORMAL);
       // repeated error-test or convergence failures: restart from the last accepted state (t, y)
       // with a fresh history and Jacobian, a few times, as long as the restarts make progress

@@ -49,8 +49,14 @@ TEST(BiomechData, ShippedFilesLoad) {
   const auto& h = acts.profiles[set.index("hip_extension_monoarticular")];
   EXPECT_DOUBLE_EQ(h.a1, 0.990);
   EXPECT_NEAR(h.ts2(), -0.01 + 0.103 + 0.280, 1e-15);
-  // only the missing elbow extension row is a placeholder
-  for (std::size_t i = 0; i < 15; ++i) EXPECT_EQ(acts.placeholder[i], set.generators[i].name == "elbow_extension");
+  // all fifteen rows are the table's (none a placeholder); the last, elbow extension: 0.261 0.629
+  // 0.825 0.087 0.339 0.159 0.203
+  for (std::size_t i = 0; i < 15; ++i) EXPECT_FALSE(acts.placeholder[i]) << set.generators[i].name;
+  const auto& e = acts.profiles[set.index("elbow_extension")];
+  EXPECT_DOUBLE_EQ(e.a0, 0.261);
+  EXPECT_DOUBLE_EQ(e.a2, 0.825);
+  EXPECT_DOUBLE_EQ(e.tr1, 0.339);
+  EXPECT_NEAR(e.ts2(), 0.087 + 0.339 + 0.159, 1e-15);
   const FootContactParams c = load_ground_contact(kDir + "/ground_contact.toml");
   EXPECT_DOUBLE_EQ(c.toe_mtp.c, 3.8e6);
   EXPECT_DOUBLE_EQ(c.heel.k1, 1.0e5);
