@@ -16,6 +16,7 @@ namespace kanegen::simulate {
 namespace {
 
 const std::string kData = KANEGEN_DROP_JUMP_DATA;
+const std::string kExamples = KANEGEN_THESIS_EXAMPLES;
 
 DropJumpSetup thesis_setup(const Model& m) { return load_thesis_setup(kData, m); }
 
@@ -323,6 +324,32 @@ TEST(DropJump, SmoothClampMatchesExactClampWithEvents) {
     EXPECT_NEAR(rs.rows[k][ifz], re.rows[k][ifz], 5 + 1e-3 * std::abs(re.rows[k][ifz])) << "t = " << rs.rows[k][0];
   }
   EXPECT_GT(re.events, rs.events);  // the exact clamp's switching points are events
+}
+
+// the same model and touchdown state with the activations the jump-height optimiser found
+// (examples/thesis/activations_max_jump.toml): the model can jump. It lands heel and all, leaves
+// the ground moving up, and keeps the momentum balance (ground impulse only) to take-off.
+TEST(DropJump, OptimisedActivationsJump) {
+  const Model m(kanegen_model_drop_jump_compliant());
+  DropJumpSetup s = thesis_setup(m);
+  s.activations = biomech::load_activations(kExamples + "/activations_max_jump.toml", s.generators);
+  const ModelState st = thesis_state(m, s, 0.0);
+  const DropJumpResult r = simulate_drop_jump(m, s, st);
+  ASSERT_TRUE(r.taken_off);
+  EXPECT_GT(r.contact_time_s, 0.2);
+  EXPECT_GT(r.takeoff_com_vy, 1.0);
+  EXPECT_GT(r.jump_height_m, 0.3);
+  EXPECT_GT(r.max_compression_m[2], 0.0);  // the heel lands
+  std::vector<double> y(m.ny()), z(m.nu(), 0.0), in(m.nr(), 0.0);
+  m.abi().outputs(0.0, st.q.data(), st.u.data(), z.data(), in.data(), s.p.data(), y.data());
+  const double mass = y[m.output_index("LMOM_y")] / y[m.output_index("vocm_y")];
+  const double g = std::fabs(s.p[m.parameter_index("g")]);
+  const std::size_t it = col(r, "time_s"), ivy = col(r, "com_vy_m_s"), ivx = col(r, "com_vx_m_s"),
+                    ijy = col(r, "impulse_y_Ns"), ijz = col(r, "impulse_z_Ns");
+  for (const auto& row : r.rows) {
+    EXPECT_NEAR(row[ivy] - r.rows[0][ivy], row[ijz] / mass - g * row[it], 2e-3) << "t = " << row[it];
+    EXPECT_NEAR(row[ivx] - r.rows[0][ivx], row[ijy] / mass, 2e-3) << "t = " << row[it];
+  }
 }
 
 // what the thesis run should show and does not yet (docs/simulation.md): the model leaves the ground

@@ -1,0 +1,212 @@
+// Can the thesis model jump from the estimated touchdown state? The 105 activation parameters (15
+// generators x a0, a1, a2, ts1, tr1, tp, tr2) are optimised for jump height with pagmo's CMA-ES,
+// within the bounds of thesis §7.5.2 (a0 <= 0.5, ts1 >= -50 ms, ramps >= 70 ms, levels 0..1), starting
+// from Appendix 5. Everything else (model, Table 7.10, torque generators, touchdown state) is the
+// thesis run's. This separates "the model cannot jump" from "the Appendix 5 activations, fitted with
+// the thesis' own touchdown state, do not transfer to the estimated one" (docs/simulation.md).
+//   optimise_jump DATA_DIR OUTDIR [--model compliant|pin] [--generations N] [--islands N] [--seed S]
+//                 [--start ACTIVATIONS.toml]
+// prints the best jump height after every generation and rewrites OUTDIR/activations_optimised.toml
+// (the checkpoint: the best activations so far) each time; at the end OUTDIR/summary.json and
+// OUTDIR/timeseries.csv of the best. Stopped, it resumes from the checkpoint with --start (from its
+// best point: CMA-ES's covariance is not saved).
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <pagmo/algorithms/cmaes.hpp>
+#include <pagmo/archipelago.hpp>
+#include <pagmo/population.hpp>
+#include <pagmo/problem.hpp>
+
+#include "drop_jump_compliant.h"
+#include "drop_jump_pin.h"
+#include "kanegen/biomech/data.h"
+#include "kanegen/simulate/drop_jump.h"
+
+using namespace kanegen;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string fmt_double(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.17g", v);
+  return b;
+}
+
+constexpr int kPer = 7;  // a0, a1, a2, ts1, tr1, tp, tr2
+
+// the shared, read-only inputs of every fitness evaluation
+struct Inputs {
+  Model model;
+  simulate::DropJumpSetup setup;
+  simulate::ModelState touchdown;
+  simulate::DropJumpOptions options;
+};
+
+// the activations x (105) in the format of activation_appendix5.toml, written to a temporary file
+// and renamed, so that an interrupted run leaves the previous checkpoint whole
+void write_activations(const fs::path& path, const simulate::DropJumpSetup& s, const std::vector<double>& x,
+                       const std::string& header) {
+  const fs::path tmp = path.string() + ".tmp";
+  {
+    std::ofstream f(tmp);
+    f << header << "format = \"kanegen.biomech.activations/1\"\n";
+    const char* keys[kPer] = {"a0", "a1", "a2", "ts1", "tr1", "tp", "tr2"};
+    for (std::size_t g = 0; g < s.generators.generators.size(); ++g) {
+      f << "\n[activation." << s.generators.generators[g].name << "]\n";
+      for (int k = 0; k < kPer; ++k) f << keys[k] << " = " << fmt_double(x[g * kPer + k]) << "\n";
+    }
+    if (!f) throw std::runtime_error("cannot write " + tmp.string());
+  }
+  fs::rename(tmp, path);
+}
+
+void set_profiles(simulate::DropJumpSetup& s, const std::vector<double>& x) {
+  for (std::size_t g = 0; g < s.activations.profiles.size(); ++g) {
+    const double* v = &x[g * kPer];
+    s.activations.profiles[g] = biomech::make_activation_yeadon_hiley2000(v[0], v[1], v[2], v[3], v[4], v[5], v[6],
+                                                                          s.generators.generators[g].name);
+  }
+}
+
+std::vector<double> profiles_of(const simulate::DropJumpSetup& s) {
+  std::vector<double> x;
+  for (const auto& p : s.activations.profiles) x.insert(x.end(), {p.a0, p.a1, p.a2, p.ts1, p.tr1, p.tp, p.tr2});
+  return x;
+}
+
+// jump height (m) of a simulation, and a graded penalty where there is none: a simulation that
+// does not leave the ground by t_end, or fails, scores below every one that jumps
+double score(const simulate::DropJumpResult& r) {
+  if (!r.taken_off) return -2.0;
+  return r.jump_height_m;
+}
+
+struct MaxJumpHeight {
+  std::shared_ptr<const Inputs> in;
+  std::vector<double> fitness(const std::vector<double>& x) const {
+    simulate::DropJumpSetup s = in->setup;
+    try {
+      set_profiles(s, x);
+      return {-score(simulate::simulate_drop_jump(in->model, s, in->touchdown, in->options))};
+    } catch (const std::exception&) {
+      return {3.0};  // CVODE failure: worse than no take-off
+    }
+  }
+  std::pair<std::vector<double>, std::vector<double>> get_bounds() const {
+    // §7.5.2: a0 <= 0.5, ts1 >= -0.05 s, ramp times >= 0.07 s, levels in [0, 1]; upper time bounds
+    // span the contact (assumption: the thesis prints none)
+    const std::vector<double> lo = {0, 0, 0, -0.05, 0.07, 0, 0.07}, hi = {0.5, 1, 1, 0.3, 0.4, 0.4, 0.4};
+    std::vector<double> l, h;
+    for (std::size_t g = 0; g < in->setup.activations.profiles.size(); ++g) {
+      l.insert(l.end(), lo.begin(), lo.end());
+      h.insert(h.end(), hi.begin(), hi.end());
+    }
+    return {l, h};
+  }
+  std::string get_name() const { return "kanegen drop jump: maximum jump height over the activations"; }
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 3) {
+    std::fprintf(stderr, "usage: %s DATA_DIR OUTDIR [--model compliant|pin] [--generations N] [--islands N] [--seed S]\n",
+                 argv[0]);
+    return 2;
+  }
+  try {
+    const fs::path data = argv[1], out = argv[2];
+    std::string which = "compliant", start;
+    unsigned generations = 40, islands = 2, seed = 1;
+    for (int i = 3; i + 1 < argc; i += 2) {
+      const std::string a = argv[i], v = argv[i + 1];
+      if (a == "--model") which = v;
+      else if (a == "--generations") generations = static_cast<unsigned>(std::stoul(v));
+      else if (a == "--islands") islands = static_cast<unsigned>(std::stoul(v));
+      else if (a == "--seed") seed = static_cast<unsigned>(std::stoul(v));
+      else if (a == "--start") start = v;
+      else {
+        std::fprintf(stderr, "optimise_jump: unknown option '%s'\n", a.c_str());
+        return 2;
+      }
+    }
+    if (which != "compliant" && which != "pin") throw std::runtime_error("--model must be compliant or pin");
+    auto in = std::make_shared<Inputs>(Inputs{
+        Model(which == "pin" ? kanegen_model_drop_jump_pin() : kanegen_model_drop_jump_compliant()), {}, {}, {}});
+    in->setup = simulate::load_thesis_setup(data.string(), in->model);
+    in->touchdown = simulate::touchdown_state(in->model, in->setup.p,
+                                              simulate::load_touchdown((data / "touchdown.toml").string()));
+    in->options.t_end = 0.6;
+    std::vector<double> x0 = profiles_of(in->setup);
+    if (!start.empty()) {
+      x0 = profiles_of(simulate::DropJumpSetup{in->setup.generators,
+                                               biomech::load_activations(start, in->setup.generators), {}, {}, {}});
+      // a start outside the bounds (e.g. a0 > 0.5) is clipped into them
+      const auto [lo, hi] = MaxJumpHeight{in}.get_bounds();
+      for (std::size_t i = 0; i < x0.size(); ++i) x0[i] = std::clamp(x0[i], lo[i], hi[i]);
+    }
+    const double h0 = -MaxJumpHeight{in}.fitness(x0)[0];
+    std::printf("%s model, %s activations: jump height %.4f m\n", which.c_str(),
+                start.empty() ? "Appendix 5" : start.c_str(), h0);
+    fs::create_directories(out);
+    const fs::path checkpoint = out / "activations_optimised.toml";
+    auto header = [&](unsigned gen, double h) {
+      return "# activations maximising jump height from the estimated touchdown state (examples/thesis/optimise_jump,\n# " +
+             which + " model, generation " + std::to_string(gen) + " of " + std::to_string(generations) +
+             ", CMA-ES x " + std::to_string(islands) + " islands, seed " + std::to_string(seed) + (start.empty() ? "" : ", start " + start) +
+             "); jump height " + fmt_double(h) + " m\n";
+    };
+
+    // islands of CMA-ES (one generation per evolve call, memory kept), each population seeded with
+    // Appendix 5 so that the search starts from the thesis' matched activations
+    const pagmo::problem prob{MaxJumpHeight{in}};
+    const unsigned pop_size = 16;
+    pagmo::archipelago archi;
+    for (unsigned k = 0; k < islands; ++k) {
+      pagmo::population pop(prob, pop_size - 1, seed + k);
+      pop.push_back(x0);
+      archi.push_back(pagmo::algorithm{pagmo::cmaes(1, -1, -1, -1, -1, 0.1, 1e-8, 1e-8, true, true, seed + k)}, pop);
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    double best = h0;
+    std::vector<double> xbest = x0;
+    for (unsigned g = 1; g <= generations; ++g) {
+      archi.evolve(1);
+      archi.wait_check();
+      for (const auto& isl : archi) {
+        const pagmo::population p = isl.get_population();
+        if (-p.champion_f()[0] > best) {
+          best = -p.champion_f()[0];
+          xbest = p.champion_x();
+        }
+      }
+      write_activations(checkpoint, in->setup, xbest, header(g, best));
+      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      std::printf("generation %3u: best jump height %.4f m (%.0f s, %u simulations; checkpoint %s)\n", g, best, s,
+                  g * pop_size * islands, checkpoint.string().c_str());
+      std::fflush(stdout);
+    }
+
+    // the best: its simulation
+    simulate::DropJumpSetup s = in->setup;
+    set_profiles(s, xbest);
+    const auto r = simulate::simulate_drop_jump(in->model, s, in->touchdown, in->options);
+    std::ofstream(out / "summary.json") << simulate::summary_json(r);
+    simulate::write_csv(r, (out / "timeseries.csv").string());
+    std::printf("best: take-off %s at %.4f s, jump height %.4f m, take-off CoM vy %.3f m/s\n", r.taken_off ? "yes" : "NO",
+                r.contact_time_s, r.jump_height_m, r.takeoff_com_vy);
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "optimise_jump: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,31 @@
+# examples/thesis/optimise_jump: two CMA-ES generations on the pin model improve on (or keep) the
+# Appendix 5 jump height, leave a checkpoint, and a run started from the checkpoint begins at the
+# checkpoint's jump height (resume).
+execute_process(COMMAND "${EXE}" "${DATA}" "${OUT}" --model pin --generations 2 --islands 1 --seed 3
+  RESULT_VARIABLE rc OUTPUT_VARIABLE text ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "optimise_jump failed (${rc}): ${text}${err}")
+endif()
+string(REGEX MATCH "Appendix 5 activations: jump height (-?[0-9.]+) m" _ "${text}")
+set(h0 ${CMAKE_MATCH_1})
+string(REGEX MATCH "generation   2: best jump height (-?[0-9.]+) m" _ "${text}")
+set(h2 ${CMAKE_MATCH_1})
+if(h0 STREQUAL "" OR h2 STREQUAL "")
+  message(FATAL_ERROR "no progress lines in: ${text}")
+endif()
+if(h2 LESS h0)
+  message(FATAL_ERROR "the best jump height fell: ${h0} -> ${h2}")
+endif()
+if(NOT EXISTS "${OUT}/activations_optimised.toml")
+  message(FATAL_ERROR "no checkpoint ${OUT}/activations_optimised.toml")
+endif()
+execute_process(COMMAND "${EXE}" "${DATA}" "${OUT}/resumed" --model pin --generations 0
+  --start "${OUT}/activations_optimised.toml" RESULT_VARIABLE rc OUTPUT_VARIABLE text2 ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "optimise_jump --start failed (${rc}): ${text2}${err}")
+endif()
+string(REGEX MATCH "activations_optimised.toml activations: jump height (-?[0-9.]+) m" _ "${text2}")
+if(NOT CMAKE_MATCH_1 STREQUAL h2)
+  message(FATAL_ERROR "resumed at jump height '${CMAKE_MATCH_1}', the checkpoint had ${h2}")
+endif()
+message(STATUS "optimise_jump: ${h0} -> ${h2} m in two generations; resumed at ${CMAKE_MATCH_1} m")
