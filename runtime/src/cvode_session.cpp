@@ -1,7 +1,11 @@
 #include "kanegen/cvode_session.h"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <new>
 #include <stdexcept>
+#include <vector>
 
 #include <Eigen/Dense>
 #include <fmt/format.h>
@@ -18,17 +22,47 @@ namespace {
 //   N = I - gamma J = [[I, D 0], [A21, A22]],   D = -gamma diag(dq'/du)
 // (the q columns of the q' rows are zero, so the top-left block is exactly I). Then
 //   N [x; z] = [a; b]  <=>  S z = b - A21 a,  x = a - [D 0] z,  S = A22 - A21 [D 0],
-// one LU of size n - nq instead of n. Where N does not have that form (q' = G(q, u) otherwise),
-// the whole matrix is factorised. Eigen's LU replaces SUNDIALS' dense one (faster, same pivoting).
+// one LU of size n - nq instead of n. Where J does not have that form (q' = G(q, u) otherwise),
+// the whole N is factorised. The Jacobian J is kept here (CVodeSetLinSysFn), so CVODE neither
+// copies nor scales an n x n matrix at each Newton-matrix update; columns of states that no
+// right-hand side component reads (CvodeSession::set_inert_states) are zero without evaluation.
 struct SecondOrderSolver {
   int n, nq;
-  bool structured = false;
+  bool structured = false, have_jacobian = false;
+  Eigen::MatrixXd J;                // n x n, the last difference-quotient Jacobian
   Eigen::MatrixXd S;                // n - nq (or n when not structured)
   Eigen::PartialPivLU<Eigen::MatrixXd> lu;
   Eigen::VectorXd d, rhs;           // D's diagonal (nq); scratch (n)
   Eigen::MatrixXd A21;              // (n - nq) x nq
+  std::vector<char> inert;          // (n) 1: no right-hand side component reads this state
   SecondOrderSolver(int n_, int nq_)
-      : n(n_), nq(nq_), S(n_, n_), lu(n_), d(nq_), rhs(n_), A21(n_ - nq_, nq_) {}
+      : n(n_), nq(nq_), J(n_, n_), S(n_, n_), lu(n_), d(nq_), rhs(n_), A21(n_ - nq_, nq_), inert(n_, 0) {}
+
+  // the structure of J: q rows zero in the q columns and in every w column but their own u
+  bool second_order() const {
+    if (nq <= 0 || n - nq < nq) return false;
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < nq; ++i)
+        if (j != nq + i && J(i, j) != 0.0) return false;
+    return true;
+  }
+
+  // N = I - gamma J in the Schur form (or whole)
+  void newton_matrix(double gamma) {
+    const int m = n - nq;
+    structured = second_order();
+    if (structured) {
+      for (int i = 0; i < nq; ++i) d[i] = -gamma * J(i, nq + i);
+      A21.noalias() = -gamma * J.block(nq, 0, m, nq);
+      S.resize(m, m);
+      S.noalias() = -gamma * J.block(nq, nq, m, m);
+      S.diagonal().array() += 1.0;
+      S.leftCols(nq) -= A21 * d.asDiagonal();
+    } else {
+      S.noalias() = -gamma * J;
+      S.diagonal().array() += 1.0;
+    }
+  }
 };
 
 SecondOrderSolver* solver(SUNLinearSolver s) { return static_cast<SecondOrderSolver*>(s->content); }
@@ -37,35 +71,9 @@ SUNLinearSolver_Type so_type(SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; }
 SUNLinearSolver_ID so_id(SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; }
 int so_initialize(SUNLinearSolver) { return SUNLS_SUCCESS; }
 
-int so_setup(SUNLinearSolver s, SUNMatrix A) {
+// the factorisation of the Newton matrix the linear-system function prepared (A is not used)
+int so_setup(SUNLinearSolver s, SUNMatrix) {
   SecondOrderSolver& c = *solver(s);
-  const int n = c.n, nq = c.nq, m = n - nq;
-  const double* a = SUNDenseMatrix_Data(A);  // column major
-  auto at = [&](int i, int j) { return a[static_cast<size_t>(j) * n + i]; };
-  // the structure: top-left I, top-right [D 0] with D diagonal
-  bool ok = nq > 0 && m >= nq;
-  for (int j = 0; ok && j < n; ++j)
-    for (int i = 0; ok && i < nq; ++i) {
-      const double v = at(i, j);
-      if (j < nq) ok = v == (i == j ? 1.0 : 0.0);
-      else if (j - nq == i) c.d[i] = v;
-      else ok = v == 0.0;
-    }
-  c.structured = ok;
-  if (ok) {
-    c.S.resize(m, m);
-    for (int j = 0; j < m; ++j)
-      for (int i = 0; i < m; ++i) c.S(i, j) = at(nq + i, nq + j);
-    for (int j = 0; j < nq; ++j)
-      for (int i = 0; i < m; ++i) {
-        c.A21(i, j) = at(nq + i, j);
-        c.S(i, j) -= c.A21(i, j) * c.d[j];
-      }
-  } else {
-    c.S.resize(n, n);
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i) c.S(i, j) = at(i, j);
-  }
   c.lu.compute(c.S);
   // a zero pivot: the recoverable failure CVODE expects from a singular Newton matrix
   const auto& f = c.lu.matrixLU();
@@ -117,6 +125,67 @@ SUNLinearSolver second_order_solver(int n, int nq, SUNContext ctx) {
 
 }  // namespace
 
+// CVODE's user data is the session's thunk; these forward to the caller's functions
+int CvodeSession::rhs_thunk(sunrealtype t, N_Vector y, N_Vector ydot, void* data) {
+  auto* self = static_cast<CvodeSession*>(data);
+  return self->f_(t, y, ydot, self->user_);
+}
+
+int CvodeSession::root_thunk(sunrealtype t, N_Vector y, sunrealtype* g, void* data) {
+  auto* self = static_cast<CvodeSession*>(data);
+  return self->g_(t, y, g, self->user_);
+}
+
+// the Newton matrix I - gamma J: J by difference quotients (as CVODE's own cvLsDenseDQJac:
+// increment max(sqrt(uround) |y_j|, min_inc / ewt_j)) when CVODE asks for a fresh one (jok false)
+int CvodeSession::linsys_thunk(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix, sunbooleantype jok,
+                               sunbooleantype* jcur, sunrealtype gamma, void* data, N_Vector tmp1, N_Vector tmp2,
+                               N_Vector) {
+  auto* self = static_cast<CvodeSession*>(data);
+  SecondOrderSolver& c = *solver(self->LS_);
+  if (!jok || !c.have_jacobian) {
+    const int n = c.n;
+    double* yy = N_VGetArrayPointer(y);
+    const double* f0 = N_VGetArrayPointer(fy);
+    const double* f1 = N_VGetArrayPointer(tmp1);
+    const double* ewt = N_VGetArrayPointer(tmp2);
+    if (CVodeGetErrWeights(self->mem_, tmp2) < 0) return -1;
+    double h = 0;
+    CVodeGetCurrentStep(self->mem_, &h);
+    const double uround = std::numeric_limits<double>::epsilon(), srur = std::sqrt(uround);
+    const double fnorm = N_VWrmsNorm(fy, tmp2);
+    const double min_inc = fnorm != 0.0 ? 1000.0 * std::fabs(h) * uround * n * fnorm : 1.0;
+    for (int j = 0; j < n; ++j) {
+      if (c.inert[j]) {
+        c.J.col(j).setZero();
+        continue;
+      }
+      const double yj = yy[j], inc = std::max(srur * std::fabs(yj), min_inc / ewt[j]);
+      yy[j] = yj + inc;
+      ++self->jacobian_rhs_evaluations_;
+      const int rc = self->f_(t, y, tmp1, self->user_);
+      yy[j] = yj;
+      if (rc != 0) return rc;
+      for (int i = 0; i < n; ++i) c.J(i, j) = (f1[i] - f0[i]) / inc;
+    }
+    c.have_jacobian = true;
+    *jcur = SUNTRUE;
+  } else {
+    *jcur = SUNFALSE;
+  }
+  c.newton_matrix(gamma);
+  return 0;
+}
+
+void CvodeSession::set_inert_states(const std::vector<int>& states) {
+  if (!LS_ || !second_order_) throw std::logic_error("CvodeSession::set_inert_states: needs start(..., second_order_nq > 0)");
+  SecondOrderSolver& c = *solver(LS_);
+  for (int j : states) {
+    if (j < 0 || j >= n_) throw std::out_of_range("CvodeSession::set_inert_states: state index out of range");
+    c.inert[j] = 1;
+  }
+}
+
 CvodeSession::CvodeSession(int n) : n_(n) {
   cvode_check(SUNContext_Create(nullptr, &sun_), "SUNContext_Create");
   y_ = N_VNew_Serial(n, sun_);
@@ -136,8 +205,10 @@ void CvodeSession::start(int lmm, CVRhsFn f, void* user, double t0, double rtol,
                          double max_step, int second_order_nq) {
   mem_ = CVodeCreate(lmm, sun_);
   if (!mem_) throw std::runtime_error("CVODE: CVodeCreate failed");
-  cvode_check(CVodeInit(mem_, f, t0, y_), "CVodeInit");
-  cvode_check(CVodeSetUserData(mem_, user), "CVodeSetUserData");
+  f_ = f;
+  user_ = user;
+  cvode_check(CVodeInit(mem_, rhs_thunk, t0, y_), "CVodeInit");
+  cvode_check(CVodeSetUserData(mem_, this), "CVodeSetUserData");
   cvode_check(CVodeSetErrHandlerFn(
                   mem_,
                   [](int, const char*, const char*, char* msg, void* self) {
@@ -152,6 +223,14 @@ void CvodeSession::start(int lmm, CVRhsFn f, void* user, double t0, double rtol,
   LS_ = second_order_nq > 0 ? second_order_solver(n_, second_order_nq, sun_) : SUNLinSol_Dense(y_, A_, sun_);
   if (!A_ || !LS_) throw std::runtime_error("CVODE: cannot allocate the dense linear solver");
   cvode_check(CVodeSetLinearSolver(mem_, LS_, A_), "CVodeSetLinearSolver");
+  second_order_ = second_order_nq > 0;
+  if (second_order_) cvode_check(CVodeSetLinSysFn(mem_, linsys_thunk), "CVodeSetLinSysFn");
+}
+
+void CvodeSession::root_init(int nroots, CVRootFn g) {
+  if (!mem_) throw std::logic_error("CvodeSession::root_init before start");
+  g_ = g;
+  cvode_check(CVodeRootInit(mem_, nroots, root_thunk), "CVodeRootInit");
 }
 
 }  // namespace kanegen

@@ -92,6 +92,7 @@ IntegrationStats integrate(const Model& model, const std::vector<double>& q0, co
   CVodeGetNumSteps(s.mem(), &stats.steps);
   CVodeGetNumRhsEvals(s.mem(), &stats.rhs_evaluations);
   CVodeGetNumLinRhsEvals(s.mem(), &stats.jacobian_rhs_evaluations);
+  stats.jacobian_rhs_evaluations += s.jacobian_rhs_evaluations();  // the second-order solver's own
   return stats;
 }
 

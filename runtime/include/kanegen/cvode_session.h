@@ -3,8 +3,10 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include <cvode/cvode.h>
+#include <cvode/cvode_ls.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
 #include <sunlinsol/sunlinsol_dense.h>
@@ -33,8 +35,17 @@ class CvodeSession {
   // scalar tolerances, a dense direct linear solver (finite-difference Jacobian). second_order_nq
   // > 0: y = [q (nq); u (>= nq) ...] with q' = u, and the Newton systems are solved through their
   // Schur complement of size n - nq (checked at every factorisation; the full matrix otherwise)
+  // (the Jacobian then by the session's own difference quotients, CVODE's increments)
   void start(int lmm, CVRhsFn f, void* user, double t0, double rtol, double atol, long max_steps, double max_step,
              int second_order_nq = 0);
+  // root functions g(t, y, gout, user) (nroots of them), after start()
+  void root_init(int nroots, CVRootFn g);
+  // states (indices into y) that no right-hand side component depends on: their Jacobian columns
+  // are zero without evaluation (second-order solver only)
+  void set_inert_states(const std::vector<int>& states);
+  // right-hand side evaluations for difference-quotient Jacobians made by the session (CVODE's own
+  // counters do not see them)
+  long jacobian_rhs_evaluations() const { return jacobian_rhs_evaluations_; }
 
  private:
   int n_;
@@ -44,6 +55,16 @@ class CvodeSession {
   SUNLinearSolver LS_ = nullptr;
   void* mem_ = nullptr;
   std::string last_error_;
+  CVRhsFn f_ = nullptr;
+  CVRootFn g_ = nullptr;
+  void* user_ = nullptr;
+  bool second_order_ = false;
+  long jacobian_rhs_evaluations_ = 0;
+  static int rhs_thunk(sunrealtype t, N_Vector y, N_Vector ydot, void* data);
+  static int root_thunk(sunrealtype t, N_Vector y, sunrealtype* g, void* data);
+  static int linsys_thunk(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix A, sunbooleantype jok,
+                          sunbooleantype* jcur, sunrealtype gamma, void* data, N_Vector tmp1, N_Vector tmp2,
+                          N_Vector tmp3);
 };
 
 }  // namespace kanegen

@@ -230,7 +230,9 @@ DropJumpResult simulate_drop_jump(const Model& model, const DropJumpSetup& setup
   std::copy(initial.u.begin(), initial.u.end(), y + nq);
   rhs.init_sec(0.0, y);
   s.start(CV_BDF, cv_rhs, &user, 0.0, opt.rtol, opt.atol, 200000, opt.max_step, opt.second_order_solver ? nq : 0);
-  cvode_check(CVodeRootInit(s.mem(), 7, cv_root), "CVodeRootInit");
+  s.root_init(7, cv_root);
+  // the ground impulse states enter no right-hand side component
+  if (opt.second_order_solver) s.set_inert_states({rhs.impulse_index(), rhs.impulse_index() + 1});
   const double* J = y + rhs.impulse_index();  // the cumulative ground impulse (y, z) states
 
   DropJumpResult res;
