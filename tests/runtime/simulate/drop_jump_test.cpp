@@ -352,8 +352,10 @@ TEST(DropJump, OptimisedActivationsJump) {
   }
 }
 
-// what the thesis run should show and does not yet (docs/simulation.md): the model leaves the ground
-// moving up. Disabled while the estimated touchdown state and the soft toe/MTP contact let it collapse.
+// what the thesis run should show and does not (docs/simulation.md, "Why the thesis run does not
+// jump"): the model leaves the ground moving up. Disabled: the Appendix 5 activations, fitted with
+// the subject's touchdown state, collapse from the estimated one (no posture of the scan jumps),
+// while optimised activations jump (OptimisedActivationsJump above).
 TEST(DropJump, DISABLED_ThesisRunTakesOffMovingUp) {
   const DropJumpResult& r = thesis_run().r;
   ASSERT_TRUE(r.taken_off);
