@@ -64,6 +64,7 @@ void write_activations(const fs::path& path, const simulate::DropJumpSetup& s, c
       f << "\n[activation." << s.generators.generators[g].name << "]\n";
       for (int k = 0; k < kPer; ++k) f << keys[k] << " = " << fmt_double(x[g * kPer + k]) << "\n";
     }
+    f.close();
     if (!f) throw std::runtime_error("cannot write " + tmp.string());
   }
   fs::rename(tmp, path);
@@ -84,10 +85,15 @@ std::vector<double> profiles_of(const simulate::DropJumpSetup& s) {
 }
 
 // jump height (m) of a simulation, and a graded penalty where there is none: a simulation that
-// does not leave the ground by t_end, or fails, scores below every one that jumps
+// does not leave the ground by t_end scores below every one that jumps (-2 m), graded by its CoM
+// height at the end, so that a population stuck on the ground still has a direction (CMA-ES stops
+// on a flat population)
 double score(const simulate::DropJumpResult& r) {
-  if (!r.taken_off) return -2.0;
-  return r.jump_height_m;
+  if (r.taken_off) return r.jump_height_m;
+  double com = 0;
+  for (std::size_t c = 0; c < r.columns.size(); ++c)
+    if (r.columns[c] == "com_y_m" && !r.rows.empty()) com = r.rows.back()[c];
+  return -2.0 + (com - r.standing_com_height_m);
 }
 
 struct MaxJumpHeight {
@@ -98,7 +104,7 @@ struct MaxJumpHeight {
       set_profiles(s, x);
       return {-score(simulate::simulate_drop_jump(in->model, s, in->touchdown, in->options))};
     } catch (const std::exception&) {
-      return {3.0};  // CVODE failure: worse than no take-off
+      return {5.0};  // CVODE failure: worse than no take-off
     }
   }
   std::pair<std::vector<double>, std::vector<double>> get_bounds() const {
@@ -145,7 +151,7 @@ int main(int argc, char** argv) {
     in->setup = simulate::load_thesis_setup(data.string(), in->model);
     in->touchdown = simulate::touchdown_state(in->model, in->setup.p,
                                               simulate::load_touchdown((data / "touchdown.toml").string()));
-    in->options.t_end = 0.6;
+    in->options.t_end = 1.0;  // a simulation still on the ground at 1 s is scored by its CoM height
     std::vector<double> x0 = profiles_of(in->setup);
     if (!start.empty()) {
       x0 = profiles_of(simulate::DropJumpSetup{in->setup.generators,
@@ -174,7 +180,7 @@ int main(int argc, char** argv) {
     for (unsigned k = 0; k < islands; ++k) {
       pagmo::population pop(prob, pop_size - 1, seed + k);
       pop.push_back(x0);
-      archi.push_back(pagmo::algorithm{pagmo::cmaes(1, -1, -1, -1, -1, 0.1, 1e-8, 1e-8, true, true, seed + k)}, pop);
+      archi.push_back(pagmo::algorithm{pagmo::cmaes(1, -1, -1, -1, -1, 0.1, 0.0, 0.0, true, true, seed + k)}, pop);
     }
     const auto t0 = std::chrono::steady_clock::now();
     double best = h0;

@@ -8,7 +8,7 @@
 //   r (0):
 //   p (5): m1 m2 l1 l2 g
 //   y (7): bob1_x bob1_y bob2_x bob2_y kinetic_energy gravity_energy energy
-// source hash: 42d5e8c977832469
+// source hash: 953999bc5f948c34
 
 #include <cmath>
 
@@ -136,11 +136,12 @@ const double q_initial[] = {0.5, -0.29999999999999999};
 const double u_initial[] = {0, 0};
 
 const kanegen_model_abi model_abi = {
-    KANEGEN_MODEL_ABI_VERSION, "double_pendulum", "models/double_pendulum/double_pendulum.toml", "42d5e8c977832469",
+    KANEGEN_MODEL_ABI_VERSION, "double_pendulum", "models/double_pendulum/double_pendulum.toml", "953999bc5f948c34",
     2, 2, 0, 5, 7,
     q_names, u_names, input_names, parameter_names, parameter_units, parameter_defaults, output_names,
     q_initial, u_initial, 0,
     mass_matrix_forcing, mass_matrix, kinematics, outputs, solve_mass_matrix,
+    0, nullptr,
 };
 
 }  // namespace

@@ -8,7 +8,7 @@
 //   r (12): ry1 rz1 ry3 rz3 ry5 rz5 rmtptq ranktq rknetq rhiptq rshotq relbtq
 //   p (88): ma mc me mg mi mj mk ml mr mew mgw mijw ia ic ie ig ii ij ik il ir iew igw iijw la lao lc1 lco1 lc2 lco2 le leo lg lgo li lio lj ljo lk lko ll llo lr lro lew lewo lgw lgwo lacc2 lacc3 lacc4 lacc5 lacc6 lacc1 lijwopercent thetarfoot AKJ shdist3 shdist2 shdist1 shdist0 ks6 kd6 ks7 kd7 ks8 kd8 ks9 kd9 ks11 kd11 ks13 kd13 ks15 kd15 ks16 kd16 epsr ksy1 ksy2 kdy1 ks1 ks17 kd1 ks2 ks3 kd2 g
 //   y (181): pop1_x pop1_y pop3_x pop3_y pop5_x pop5_y pop7_x pop7_y pop9_x pop9_y pop11_x pop11_y pop13_x pop13_y pop15_x pop15_y pop16_x pop16_y pop17_x pop17_y pop18_x pop18_y pop19_x pop19_y pop20_x pop20_y pop21_x pop21_y pop23_x pop23_y pop25_x pop25_y pop27_x pop27_y pop29_x pop29_y pop30_x pop30_y pop31_x pop31_y pop32_x pop32_y pop33_x pop33_y pop34_x pop34_y pop35_x pop35_y pop37_x pop37_y pop39_x pop39_y pop41_x pop41_y pop43_x pop43_y pop44_x pop44_y poao_x poao_y poco_x poco_y poeo_x poeo_y pogo_x pogo_y poio_x poio_y pojo_x pojo_y poko_x poko_y polo_x polo_y poro_x poro_y poewo_x poewo_y pogwo_x pogwo_y poijwo_x poijwo_y vop1_x vop1_y vop3_x vop3_y vop5_x vop5_y poCM_x poCM_y vocm_x vocm_y aocm_x aocm_y orientation ACA AEC AGE AIG mid_trunk_angle neck_angle ALJ ARL LTWM LTWMCM SHDIST r6x r6y rd6x rd6y stretch1 velocity1 rs1 stretch2 velocity2 rs3 stretch3 velocity3 rs5 stretch4 velocity4 rs7 stretch5 velocity5 rs9 stretch6 velocity6 rs10 stretch7 velocity7 rsy11 stretch8 velocity8 rsy13 stretch9 velocity9 rsy15 stretch10 velocity10 rsz17 stretch_mt rs16 GRFy GRFz GRFres CoP ap29_x ap29_y aop29 ap30_x ap30_y aop30 ap31_x ap31_y aop31 ap32_x ap32_y aop32 ap33_x ap33_y aop33 ap34_x ap34_y aop34 KECM PECM PEsew PEsgw PEsijw PEsy11 PEsy13 PEsy15 PEs16 PEsz17 PEsjoint PEsT PEtot TENERGY LMOM_x LMOM_y AMOM_z
-// source hash: ee9717b35a93e1ae
+// source hash: e02e7af3a339f045
 
 #include <cmath>
 
@@ -1902,6 +1902,67 @@ void outputs(double t, const double* kg_q, const double* kg_u, const double* kg_
   kg_y[180] = -(mr*((z202 - z180)*z249 - (z182 + 5.0165576126683323e-20*z203)*z224) + 5.0165576126683323e-20*((z203 - 1.9933988149058552e+19*z196)*z218 + 1.9933988149058552e+19*z253*(z202 - z194))*mijw + mg*((z202 - z160)*z242 - z226*(z162 + 5.0165576126683323e-20*z203)) - ie*z204 + 0.5*((z202 - 0.5*z149)*z246 - 0.5*z234*(z152 - 1.0033115225336665e-19*z203))*mc - z232*igw - mew*(z238*(z202 + z185) + 5.0165576126683323e-20*z209*(z203 + 1.9933988149058552e+19*z187)) - z214*ii - iijw*z217 - (z251*(z202 + z155) - 5.0165576126683323e-20*z227*(z203 - 1.9933988149058552e+19*z157))*me - z212*ig - ia*z197 + mi*((z202 - z164)*z252 + 5.0165576126683323e-20*z228*(z203 - 1.9933988149058552e+19*z166)) - ij*z214 - 5.0165576126683323e-20*(z225*(z203 + 1.9933988149058552e+19*z178) + 1.9933988149058552e+19*(z176 - z202)*z250)*ml + 5.0165576126683323e-20*mk*(z235*(z203 - z174) - 1.9933988149058552e+19*z247*(z172 - z202)) + mgw*((z192 + 5.0165576126683323e-20*z203)*z233 - z241*(z190 - z202)) - z223*ir + (z245*(z202 - z168) + 5.0165576126683323e-20*z229*(z203 - 1.9933988149058552e+19*z170))*mj - 5.0165576126683323e-20*(z210*(z203 - 1.9933988149058552e+19*z144) + 1.9933988149058552e+19*z239*(z142 - z202))*ma - ic*z200 - z214*ik - iew*z205 - il*z219);
 }
 
+// output group contact (12 outputs, in its order): y[k] = outputs y[{0, 1, 2, 3, 4, 5, 82, 83, 84, 85, 86, 87}[k]]
+void output_group_0(double t, const double* kg_q, const double* kg_u, const double* kg_udot,
+    const double* kg_r, const double* kg_p, double* kg_y) {
+  (void)t; (void)kg_q; (void)kg_u; (void)kg_udot; (void)kg_r; (void)kg_p;
+  const double q1 = kg_q[0];
+  const double q2 = kg_q[1];
+  const double q3 = kg_q[2];
+  const double q22 = kg_q[12];
+  const double q23 = kg_q[13];
+  const double q24 = kg_q[14];
+  const double q25 = kg_q[15];
+  const double u1 = kg_u[0];
+  const double u2 = kg_u[1];
+  const double u3 = kg_u[2];
+  const double u22 = kg_u[12];
+  const double u23 = kg_u[13];
+  const double u24 = kg_u[14];
+  const double u25 = kg_u[15];
+  const double la = kg_p[24];
+  const double lc2 = kg_p[28];
+  const double thetarfoot = kg_p[55];
+  kg_y[0] = q1;
+  kg_y[1] = q2;
+  const double z0 = std::cos(q3);
+  const double z1 = q24 + q23 + q25 + q22;
+  const double z2 = std::cos(-z1);
+  const double z3 = std::sin(q3);
+  const double z4 = std::sin(-z1);
+  const double z5 = z0*z2 - z3*z4;
+  const double z6 = z5*la + q1;
+  kg_y[2] = z6;
+  const double z7 = z0*z4 + z3*z2;
+  const double z8 = la*z7 + q2;
+  kg_y[3] = z8;
+  const double z9 = std::cos(thetarfoot);
+  const double z10 = std::sin(q22);
+  const double z11 = std::cos(q22);
+  const double z12 = z10*z7 - z5*z11;
+  const double z13 = std::sin(thetarfoot);
+  const double z14 = z5*z10 + z11*z7;
+  const double z15 = z9*z12 + z13*z14;
+  kg_y[4] = z6 - z15*lc2;
+  const double z16 = z14*z9 - z13*z12;
+  kg_y[5] = z8 + z16*lc2;
+  kg_y[6] = u1;
+  kg_y[7] = u2;
+  const double z17 = u3 - u22 - u24 - u23 - u25;
+  const double z18 = u1 - la*z17*z7;
+  kg_y[8] = z18;
+  const double z19 = u2 + z5*la*z17;
+  kg_y[9] = z19;
+  const double z20 = u22 + z17;
+  kg_y[10] = z18 - z20*z16*lc2;
+  kg_y[11] = -(z20*z15*lc2 - z19);
+}
+const int output_group_0_outputs[] = {0, 1, 2, 3, 4, 5, 82, 83, 84, 85, 86, 87};
+
+const kanegen_output_group output_groups[] = {
+    {"contact", 12, output_group_0_outputs, output_group_0},
+};
+
 const char* const q_names[] = {"q1", "q2", "q3", "q4", "q5", "q6", "q7", "q8", "q9", "q10", "q11", "q12", "q22", "q23", "q24", "q25", "q26", "q27"};
 const char* const u_names[] = {"u1", "u2", "u3", "u4", "u5", "u6", "u7", "u8", "u9", "u10", "u11", "u12", "u22", "u23", "u24", "u25", "u26", "u27"};
 const char* const input_names[] = {"ry1", "rz1", "ry3", "rz3", "ry5", "rz5", "rmtptq", "ranktq", "rknetq", "rhiptq", "rshotq", "relbtq"};
@@ -1913,11 +1974,12 @@ const double q_initial[] = {0, 0, 1.4301999999999999, 0, 0, 0, 0, 0, 0, 0, 0, 0,
 const double u_initial[] = {0.6089, -3.6818, -0.5252, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
 
 const kanegen_model_abi model_abi = {
-    KANEGEN_MODEL_ABI_VERSION, "drop_jump_pin", "models/drop_jump/pin.toml", "ee9717b35a93e1ae",
+    KANEGEN_MODEL_ABI_VERSION, "drop_jump_pin", "models/drop_jump/pin.toml", "e02e7af3a339f045",
     18, 18, 12, 88, 181,
     q_names, u_names, input_names, parameter_names, parameter_units, parameter_defaults, output_names,
     q_initial, u_initial, 1,
     mass_matrix_forcing, mass_matrix, kinematics, outputs, solve_mass_matrix,
+    1, output_groups,
 };
 
 }  // namespace

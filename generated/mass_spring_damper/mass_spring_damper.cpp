@@ -8,7 +8,7 @@
 //   r (1): F_ext
 //   p (4): m k c g
 //   y (6): block_x acceleration kinetic_energy gravity_energy spring_energy energy
-// source hash: e03a721e436e49ff
+// source hash: 07cc28a94198ab94
 
 #include <cmath>
 
@@ -86,11 +86,12 @@ const double q_initial[] = {0.10000000000000001};
 const double u_initial[] = {0};
 
 const kanegen_model_abi model_abi = {
-    KANEGEN_MODEL_ABI_VERSION, "mass_spring_damper", "models/mass_spring_damper/mass_spring_damper.toml", "e03a721e436e49ff",
+    KANEGEN_MODEL_ABI_VERSION, "mass_spring_damper", "models/mass_spring_damper/mass_spring_damper.toml", "07cc28a94198ab94",
     1, 1, 1, 4, 6,
     q_names, u_names, input_names, parameter_names, parameter_units, parameter_defaults, output_names,
     q_initial, u_initial, 1,
     mass_matrix_forcing, mass_matrix, kinematics, outputs, solve_mass_matrix,
+    0, nullptr,
 };
 
 }  // namespace

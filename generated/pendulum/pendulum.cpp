@@ -8,7 +8,7 @@
 //   r (0):
 //   p (3): m l g
 //   y (5): bob_x bob_y kinetic_energy gravity_energy energy
-// source hash: 589e470e298b7114
+// source hash: a71c57a2843dcbc3
 
 #include <cmath>
 
@@ -93,11 +93,12 @@ const double q_initial[] = {0.5};
 const double u_initial[] = {0};
 
 const kanegen_model_abi model_abi = {
-    KANEGEN_MODEL_ABI_VERSION, "pendulum", "models/pendulum/pendulum.toml", "589e470e298b7114",
+    KANEGEN_MODEL_ABI_VERSION, "pendulum", "models/pendulum/pendulum.toml", "a71c57a2843dcbc3",
     1, 1, 0, 3, 5,
     q_names, u_names, input_names, parameter_names, parameter_units, parameter_defaults, output_names,
     q_initial, u_initial, 0,
     mass_matrix_forcing, mass_matrix, kinematics, outputs, solve_mass_matrix,
+    0, nullptr,
 };
 
 }  // namespace

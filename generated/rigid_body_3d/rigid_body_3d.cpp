@@ -8,7 +8,7 @@
 //   r (0):
 //   p (4): m I1 I2 I3
 //   y (8): omega_x omega_y omega_z kinetic_energy energy H_x H_y H_z
-// source hash: 9ffe9ddb8a663f25
+// source hash: 3394f1db77eccd64
 
 #include <cmath>
 
@@ -221,11 +221,12 @@ const double q_initial[] = {0.10000000000000001, 0.20000000000000001, 0.29999999
 const double u_initial[] = {0.10000000000000001, 0.20000000000000001, 2};
 
 const kanegen_model_abi model_abi = {
-    KANEGEN_MODEL_ABI_VERSION, "rigid_body_3d", "models/rigid_body_3d/rigid_body_3d.toml", "9ffe9ddb8a663f25",
+    KANEGEN_MODEL_ABI_VERSION, "rigid_body_3d", "models/rigid_body_3d/rigid_body_3d.toml", "3394f1db77eccd64",
     3, 3, 0, 4, 8,
     q_names, u_names, input_names, parameter_names, parameter_units, parameter_defaults, output_names,
     q_initial, u_initial, 0,
     mass_matrix_forcing, mass_matrix, kinematics, outputs, solve_mass_matrix,
+    0, nullptr,
 };
 
 }  // namespace

@@ -700,6 +700,27 @@ class Emitter {
     src << "void outputs(double t, const double* kg_q, const double* kg_u, const double* kg_udot, const double* kg_r,\n"
            "             const double* kg_p, double* kg_y) {\n";
     src << "  (void)t; (void)kg_q; (void)kg_u; (void)kg_udot; (void)kg_r; (void)kg_p;" << (ny ? "\n" : " (void)kg_y;\n") << y << "}\n\n";
+    // output groups: each its outputs alone, with only the work they need
+    std::string group_table;
+    for (size_t g = 0; g < s_.output_groups.size(); ++g) {
+      const OutputGroup& og = s_.output_groups[g];
+      std::vector<Target> targets;
+      std::string idx;
+      for (size_t k = 0; k < og.outputs.size(); ++k) {
+        targets.push_back({fmt::format("kg_y[{}]", k), eq_.outputs[og.outputs[k]], {}});
+        idx += (k ? ", " : "") + std::to_string(og.outputs[k]);
+      }
+      src << fmt::format("// output group {} ({} outputs, in its order): y[k] = outputs y[{{{}}}[k]]\n", og.name,
+                         og.outputs.size(), idx);
+      src << fmt::format("void output_group_{}(double t, const double* kg_q, const double* kg_u, const double* kg_udot,\n"
+                         "    const double* kg_r, const double* kg_p, double* kg_y) {{\n", g);
+      src << "  (void)t; (void)kg_q; (void)kg_u; (void)kg_udot; (void)kg_r; (void)kg_p;\n" << function_body(targets)
+          << "}\n";
+      src << fmt::format("const int output_group_{}_outputs[] = {{{}}};\n\n", g, idx);
+      group_table += fmt::format("    {{{}, {}, output_group_{}_outputs, output_group_{}}},\n", c_string(og.name),
+                                 og.outputs.size(), g, g);
+    }
+    if (!group_table.empty()) src << "const kanegen_output_group output_groups[] = {\n" << group_table << "};\n\n";
     // metadata
     src << string_array("q_names", s_.q_names) << string_array("u_names", s_.u_names)
         << string_array("input_names", s_.r_names) << string_array("parameter_names", s_.p_names)
@@ -711,7 +732,8 @@ class Emitter {
     src << fmt::format("    {}, {}, {}, {}, {},\n", nq, nu, nr, np, ny);
     src << "    q_names, u_names, input_names, parameter_names, parameter_units, parameter_defaults, output_names,\n";
     src << fmt::format("    q_initial, u_initial, {},\n", need_udot ? 1 : 0);
-    src << "    mass_matrix_forcing, mass_matrix, kinematics, outputs, solve_mass_matrix,\n};\n\n";
+    src << "    mass_matrix_forcing, mass_matrix, kinematics, outputs, solve_mass_matrix,\n";
+    src << fmt::format("    {}, {},\n}};\n\n", s_.output_groups.size(), group_table.empty() ? "nullptr" : "output_groups");
     src << "}  // namespace\n\n";
     src << fmt::format("extern \"C\" const kanegen_model_abi* kanegen_model_{}(void) {{ return &model_abi; }}\n", name);
     src << "#ifdef KANEGEN_MODEL_SHARED\n"

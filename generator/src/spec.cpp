@@ -27,7 +27,7 @@ namespace fs = std::filesystem;
 // the element kinds a model file holds, in the order they are merged
 const std::vector<std::string> kKinds = {"parameter", "constant", "coordinate", "input",  "variable",
                                          "frame",     "body",     "point",      "joint",  "force",
-                                         "torque",    "spring",   "output"};
+                                         "torque",    "spring",   "output",   "output_group"};
 
 SourceLoc loc_of(const toml::node& n, const std::string& fallback_file) {
   const auto& s = n.source();
@@ -639,6 +639,17 @@ ModelSpec build_spec(Merged& m, const std::string& path) {
     o.frame = f.str("frame", s.newtonian);
     o.components = components(f, e.name);
     s.outputs.push_back(o);
+  }
+  for (const Element& e : m.by_kind["output_group"]) {
+    Fields f(e);
+    f.only({"outputs"});
+    OutputGroupSpec g;
+    g.name = e.name;
+    g.loc = e.loc;
+    g.outputs = f.strings("outputs");
+    if (g.outputs.empty())
+      throw ModelError(e.loc, fmt::format("output_group '{}': 'outputs' must name at least one output", e.name));
+    s.output_groups.push_back(g);
   }
   return s;
 }

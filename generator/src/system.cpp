@@ -51,6 +51,7 @@ class Builder {
     build_tree();
     build_loads();
     build_outputs();
+    build_output_groups();
     check_coordinates_used();
     return std::move(sys_);
   }
@@ -634,6 +635,29 @@ class Builder {
         declare_symbol(sys_.outputs[i].name, o.loc, "output", kOutput, sys_.outputs[i].sym, true);
       }
       names_declared_ = sys_.outputs.size();
+    }
+  }
+
+  void build_output_groups() {
+    std::map<std::string, int> index;
+    for (size_t i = 0; i < sys_.outputs.size(); ++i) index[sys_.outputs[i].name] = static_cast<int>(i);
+    std::set<std::string> groups;
+    for (const auto& g : spec_.output_groups) {
+      check_identifier(g.name, g.loc, "output_group");
+      if (!groups.insert(g.name).second) throw ModelError(g.loc, fmt::format("duplicate output_group '{}'", g.name));
+      OutputGroup og;
+      og.name = g.name;
+      std::set<std::string> seen;
+      for (const auto& n : g.outputs) {
+        auto it = index.find(n);
+        if (it == index.end())
+          throw ModelError(g.loc, fmt::format("output_group '{}': no output '{}' (components are named like 'p_x')",
+                                              g.name, n));
+        if (!seen.insert(n).second)
+          throw ModelError(g.loc, fmt::format("output_group '{}': output '{}' listed twice", g.name, n));
+        og.outputs.push_back(it->second);
+      }
+      sys_.output_groups.push_back(og);
     }
   }
 

@@ -144,6 +144,9 @@ int CvodeSession::linsys_thunk(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix
   auto* self = static_cast<CvodeSession*>(data);
   SecondOrderSolver& c = *solver(self->LS_);
   if (!jok || !c.have_jacobian) {
+    // J is rebuilt from here on: a failing right-hand side below leaves no half-old J behind
+    c.have_jacobian = false;
+    *jcur = SUNTRUE;
     const int n = c.n;
     double* yy = N_VGetArrayPointer(y);
     const double* f0 = N_VGetArrayPointer(fy);
@@ -169,7 +172,6 @@ int CvodeSession::linsys_thunk(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix
       for (int i = 0; i < n; ++i) c.J(i, j) = (f1[i] - f0[i]) / inc;
     }
     c.have_jacobian = true;
-    *jcur = SUNTRUE;
   } else {
     *jcur = SUNFALSE;
   }

@@ -26,6 +26,20 @@ Model::Model(const kanegen_model_abi* abi) : abi_(abi) {
   input_names_ = names(abi->input_names, abi->nr);
   parameter_names_ = names(abi->parameter_names, abi->np);
   output_names_ = names(abi->output_names, abi->ny);
+  if (abi->n_output_groups < 0 || (abi->n_output_groups > 0 && !abi->output_groups))
+    throw std::invalid_argument(fmt::format("Model: model '{}' has a broken output-group table", name_));
+  for (int g = 0; g < abi->n_output_groups; ++g)
+    for (int k = 0; k < abi->output_groups[g].n; ++k)
+      if (abi->output_groups[g].outputs[k] < 0 || abi->output_groups[g].outputs[k] >= abi->ny)
+        throw std::invalid_argument(fmt::format("Model: output group '{}' of '{}' names output {} of {}",
+                                                abi->output_groups[g].name, name_, abi->output_groups[g].outputs[k],
+                                                abi->ny));
+}
+
+int Model::output_group_index(const std::string& n) const {
+  for (int g = 0; g < abi_->n_output_groups; ++g)
+    if (n == abi_->output_groups[g].name) return g;
+  return -1;
 }
 
 std::vector<double> Model::default_parameters() const { return values(abi_->parameter_defaults, abi_->np); }

@@ -104,6 +104,66 @@ TEST(Codegen, UnrolledCholeskySolveMatchesDenseSolve) {
   }
 }
 
+// an output group gives exactly what the full outputs function gives for its outputs (the same
+// expressions, emitted on their own): the drop-jump "contact" group and a group in a text model
+// that lists outputs out of order and uses an expression output built from another output
+TEST(Codegen, OutputGroupsEqualTheFullOutputs) {
+  auto check = [](const GeneratedModel& g, const char* group, int expect_n) {
+    auto lib = cli::compile_and_load(g.code, g.system.name);
+    Model m(lib->abi());
+    const int gi = m.output_group_index(group);
+    ASSERT_GE(gi, 0) << group;
+    const kanegen_output_group& grp = m.output_group(gi);
+    ASSERT_EQ(grp.n, expect_n);
+    EXPECT_EQ(m.output_group_index("no_such_group"), -1);
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> U(-0.7, 0.7);
+    for (int trial = 0; trial < 5; ++trial) {
+      std::vector<double> q(m.nq()), u(m.nu()), ud(m.nu()), r(m.nr()), p = m.default_parameters(), y(m.ny()),
+          yg(grp.n);
+      for (auto* v : {&q, &u, &ud, &r})
+        for (auto& x : *v) x = U(rng);
+      m.abi().outputs(0.3, q.data(), u.data(), ud.data(), r.data(), p.data(), y.data());
+      grp.evaluate(0.3, q.data(), u.data(), ud.data(), r.data(), p.data(), yg.data());
+      for (int k = 0; k < grp.n; ++k)
+        EXPECT_EQ(yg[k], y[grp.outputs[k]]) << group << " " << m.output_names()[grp.outputs[k]];
+    }
+  };
+  check(generate_model(std::string(KANEGEN_SOURCE_DIR) + "/models/drop_jump/compliant.toml"), "contact", 12);
+  const char* text = R"toml(gravity = ["0", "-g", "0"]
+[[parameter]]
+name = "g"
+value = 9.81
+[[coordinate]]
+name = "q1"
+[[body]]
+name = "B"
+mass = "2"
+mass_centre = ["0", "-1", "0"]
+[[joint]]
+name = "pin"
+type = "pin"
+parent = "N"
+child = "B"
+coordinate = "q1"
+[[output]]
+name = "c"
+quantity = "position"
+point = "B"
+components = ["x", "y"]
+[[output]]
+name = "e"
+quantity = "kinetic_energy"
+[[output]]
+name = "twice"
+expr = "2*c_y + e"
+[[output_group]]
+name = "some"
+outputs = ["twice", "c_x"]
+)toml";
+  check(generate_model_from_spec(load_model_spec_from_string(text, "group.toml"), "group.toml"), "some", 2);
+}
+
 // compiled code == symbolic evaluation for a model given as text
 void check_text_model(const std::string& text, const std::vector<double>& q, const std::vector<double>& u) {
   GeneratedModel g = generate_model_from_spec(load_model_spec_from_string(text, "text_model.toml"), "text_model.toml");

@@ -89,6 +89,18 @@ TEST(ModelErrors, DuplicateName) {
   EXPECT_NE(e.find("duplicate name 'g' (coordinate; first declared at bad.toml:9:8)"), std::string::npos) << e;
 }
 
+TEST(ModelErrors, BadOutputGroup) {
+  const std::string with_output = std::string(kGood) + "\n[[output]]\nname = \"c\"\nquantity = \"position\"\npoint = \"A\"\n";
+  std::string e = error_of(with_output + "\n[[output_group]]\nname = \"g1\"\noutputs = [\"c_x\", \"c\"]\n");
+  EXPECT_NE(e.find("output_group 'g1': no output 'c' (components are named like 'p_x')"), std::string::npos) << e;
+  EXPECT_EQ(e.rfind("bad.toml:", 0), 0u) << e;
+  e = error_of(with_output + "\n[[output_group]]\nname = \"g1\"\noutputs = [\"c_x\", \"c_x\"]\n");
+  EXPECT_NE(e.find("output 'c_x' listed twice"), std::string::npos) << e;
+  e = error_of(with_output + "\n[[output_group]]\nname = \"g1\"\noutputs = []\n");
+  EXPECT_NE(e.find("output_group 'g1': 'outputs' must name at least one output"), std::string::npos) << e;
+  EXPECT_EQ(error_of(with_output + "\n[[output_group]]\nname = \"g1\"\noutputs = [\"c_y\"]\n"), "");
+}
+
 TEST(ModelErrors, BodyWithoutMass) {
   EXPECT_EQ(error_of(replace(kGood, "mass = \"m\"\n", "")), "bad.toml:16:8: body 'A' has no mass");
 }

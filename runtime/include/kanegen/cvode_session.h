@@ -27,6 +27,8 @@ class CvodeSession {
 
   double* y() { return N_VGetArrayPointer(y_); }
   N_Vector vector() { return y_; }
+  // CVODE's memory, for CVodeGet*/CVodeSet* calls. CVODE's user data is the session itself: register
+  // callbacks through start() and root_init(), never directly on mem()
   void* mem() { return mem_; }
   // CVODE's last error message (CVODE's own printing to stderr is switched off)
   const std::string& last_error() const { return last_error_; }

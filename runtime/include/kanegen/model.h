@@ -44,6 +44,10 @@ class Model {
   int parameter_index(const std::string& n) const { return find(parameter_names_, n); }
   int output_index(const std::string& n) const { return find(output_names_, n); }
 
+  // output groups ([[output_group]] in the model file): index by name or -1, and the group
+  int output_group_index(const std::string& n) const;
+  const kanegen_output_group& output_group(int g) const { return abi_->output_groups[g]; }
+
  private:
   static int find(const std::vector<std::string>& v, const std::string& n);
   const kanegen_model_abi* abi_;

@@ -19,7 +19,17 @@
 extern "C" {
 #endif
 
-#define KANEGEN_MODEL_ABI_VERSION 1
+#define KANEGEN_MODEL_ABI_VERSION 2
+
+/* a named subset of the outputs, evaluated alone with only the work it needs (model file
+ * [[output_group]]): y_group[k] = y[outputs[k]] for k < n, same arguments as `outputs` */
+typedef struct kanegen_output_group {
+  const char* name;
+  int n;
+  const int* outputs; /* (n) indices into the model's outputs */
+  void (*evaluate)(double t, const double* q, const double* u, const double* udot, const double* r,
+                   const double* p, double* y_group);
+} kanegen_output_group;
 
 typedef struct kanegen_model_abi {
   int abi_version;          /* KANEGEN_MODEL_ABI_VERSION */
@@ -53,6 +63,10 @@ typedef struct kanegen_model_abi {
    * structural non-zeros (branch-induced sparsity); M (nu*nu) is read only. Returns 0, or 1 when
    * M is not positive definite (x is then unspecified). May be null. */
   int (*solve_mass_matrix)(const double* M, double* x);
+
+  /* output groups (version 2) */
+  int n_output_groups;
+  const kanegen_output_group* output_groups; /* (n_output_groups), null when none */
 } kanegen_model_abi;
 
 /* every generated shared object exports this symbol, returning its static description */

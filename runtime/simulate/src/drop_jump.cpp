@@ -61,11 +61,32 @@ DropJumpRhs::DropJumpRhs(const Model& model, const DropJumpSetup& setup, const D
     iry_[i] = need(model.input_index("ry" + n), "input ry" + n, model);
     irz_[i] = need(model.input_index("rz" + n), "input rz" + n, model);
   }
+  // the model's "contact" output group, when it holds the twelve contact outputs
+  const int g = model.output_group_index("contact");
+  if (g >= 0) {
+    const kanegen_output_group& grp = model.output_group(g);
+    std::vector<int> have(grp.outputs, grp.outputs + grp.n);
+    bool complete = true;
+    for (int i = 0; i < 3; ++i)
+      for (int idx : {ipx_[i], ipy_[i], ivx_[i], ivy_[i]})
+        complete = complete && std::find(have.begin(), have.end(), idx) != have.end();
+    if (!complete)
+      throw std::runtime_error(fmt::format("drop-jump driver: output group 'contact' of model '{}' lacks some of "
+                                           "pop1/3/5_x/_y, vop1/3/5_x/_y", model.name()));
+    contact_group_ = &grp;
+    group_out_.assign(grp.n, 0.0);
+  }
 }
 
 void DropJumpRhs::points(double t, const double* y, std::array<biomech::PointState, 3>& s) noexcept {
-  // position and velocity outputs only: they do not depend on u' (zeros) or r
-  model_.abi().outputs(t, y, y + nq_, zeros_.data(), r_.data(), setup_.p.data(), y_out_.data());
+  // position and velocity outputs only: they do not depend on u' (zeros) or r. With the model's
+  // output group "contact" only those are evaluated (into y_out_ at their own indices)
+  if (contact_group_) {
+    contact_group_->evaluate(t, y, y + nq_, zeros_.data(), r_.data(), setup_.p.data(), group_out_.data());
+    for (int k = 0; k < contact_group_->n; ++k) y_out_[contact_group_->outputs[k]] = group_out_[k];
+  } else {
+    model_.abi().outputs(t, y, y + nq_, zeros_.data(), r_.data(), setup_.p.data(), y_out_.data());
+  }
   for (int i = 0; i < 3; ++i) s[i] = {y_out_[ipx_[i]], y_out_[ipy_[i]], y_out_[ivx_[i]], y_out_[ivy_[i]]};
 }
 
@@ -378,8 +399,8 @@ DropJumpResult simulate_drop_jump(const Model& model, const DropJumpSetup& setup
       rhs.points(t, y, ps);
       // the clamp of a point's vertical force can chatter: where the damper would pull (the point
       // rising at about (k1 + k2|z|)/c with the body's free motion slower), the force slides along
-      // zero and every step crosses it. After kClampBurst clamp events within kClampBurstWindow the
-      // point's clamp event is switched off (CVODE steps over the kink as it did before the clamp
+      // zero and every step crosses it. After kClampBurst clamp events of one point, each within
+      // kClampBurstWindow of the one before, the point's clamp event is switched off (CVODE steps over the kink as it did before the clamp
       // was an event) until that point's next touchdown or lift-off.
       for (int i = 0; i < 3; ++i) {
         if (found[4 + i] != 0) {
@@ -419,11 +440,16 @@ DropJumpResult simulate_drop_jump(const Model& model, const DropJumpSetup& setup
     // output time: refresh the contact state where a root was missed (|z| clear of 0)
     rhs.points(t, y, ps);
     for (int i = 0; i < 3; ++i) {
+      const bool was = contact[i];
       if (ps[i].z < -1e-9 && !contact[i]) {
         contact[i] = true;
         if (!rhs.anchors()[i].touched || reanchor) rhs.anchors()[i] = {true, ps[i].y};
       } else if (ps[i].z > 1e-9) {
         contact[i] = false;
+      }
+      if (contact[i] != was) {  // a touchdown or lift-off the root finding missed: as at an event
+        rhs.set_clamp_event(i, true);
+        clamp_burst[i] = 0;
       }
     }
     observe(t, true);

@@ -166,6 +166,14 @@ struct OutputSpec {
   SourceLoc loc;
 };
 
+// a named subset of the outputs that the generated code can evaluate on its own (output_group_<name>:
+// only the work those outputs need), e.g. the contact points a right-hand side reads at every call
+struct OutputGroupSpec {
+  std::string name;
+  std::vector<std::string> outputs;  // output names as listed (components expanded: "p_x")
+  SourceLoc loc;
+};
+
 // a coordinate frozen at a value: it leaves q (and its speed leaves u); every expression sees the value
 struct FixedCoordinateSpec {
   std::string name;
@@ -194,6 +202,7 @@ struct ModelSpec {
   std::vector<TorqueSpec> torques;
   std::vector<SpringSpec> springs;
   std::vector<OutputSpec> outputs;
+  std::vector<OutputGroupSpec> output_groups;
 };
 
 // read a model file and everything it includes; throws ModelError

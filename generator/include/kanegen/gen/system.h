@@ -80,6 +80,11 @@ struct Output {
   int point = -1, frame_of = -1, frame = 0, component = 0;
 };
 
+struct OutputGroup {  // outputs the generated code evaluates together, by index into System::outputs
+  std::string name;
+  std::vector<int> outputs;
+};
+
 // the validated symbolic system
 struct System {
   std::string name, description, source;
@@ -100,6 +105,7 @@ struct System {
   std::vector<Torque> torques;
   std::vector<Spring> springs;
   std::vector<Output> outputs;
+  std::vector<OutputGroup> output_groups;
   GiNaC::realsymbol kinetic_energy{"kinetic_energy"}, gravity_energy{"gravity_energy"};
 };
 

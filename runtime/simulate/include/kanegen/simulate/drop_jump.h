@@ -152,7 +152,8 @@ class DropJumpRhs {
   DropJumpOptions opt_;
   Data data_;
   int nq_, nu_, n_, nsec_;
-  std::vector<double> r_, y_out_, zeros_, act_, gen_torque_, cc_rate_;
+  std::vector<double> r_, y_out_, zeros_, act_, gen_torque_, cc_rate_, group_out_;
+  const kanegen_output_group* contact_group_ = nullptr;  // the model's "contact" output group, if any
   std::array<double, 6> jq_{}, ju_{}, tau_{};
   std::array<int, 6> iq_{}, iu_{}, itau_{};
   std::array<int, 3> ipx_{}, ipy_{}, ivx_{}, ivy_{}, iry_{}, irz_{};
