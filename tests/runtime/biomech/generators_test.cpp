@@ -81,7 +81,9 @@ TEST(Generators, VelocitiesPositiveWhenConcentric) {
 }
 
 TEST(Generators, TorquesBackToJointsConservePower) {
-  const GeneratorSet set = load_torque_generators(kDir + "/torque_generators.toml");
+  GeneratorSet set = load_torque_generators(kDir + "/torque_generators.toml");
+  EXPECT_DOUBLE_EQ(set.bilateral_factor, 1.0);  // the data's decision (docs/biomech.md "Both legs")
+  set.bilateral_factor = 2.0;                   // a factor other than 1, so that it shows below
   // each generator alone: sign and secondary action
   auto alone = [&](const char* name, double t, double* tau) {
     double T[15] = {};
@@ -92,7 +94,6 @@ TEST(Generators, TorquesBackToJointsConservePower) {
   double tau[6];
   // one limb's torque T gives bilateral_factor x T at the joints of the combined-limb model
   const double f = set.bilateral_factor;
-  EXPECT_DOUBLE_EQ(f, 2.0);
   alone("knee_extension_monoarticular", 100 / f, tau);
   EXPECT_DOUBLE_EQ(tau[2], -100);  // extends: q_knee decreases
   alone("knee_flexion_biarticular", 100 / f, tau);
