@@ -29,7 +29,7 @@ ModelState thesis_state(const Model& m, const DropJumpSetup& s, double lift) {
 // the touchdown state over a grid of postures: the forefoot points forward from the MTP with the toe
 // 3 mm above it, the MTP on the ground and q22 in (-pi, pi]; postures it cannot build are refused
 // with a message, never built on the other root (the forefoot pointing back) or 2 pi away (which
-// once gave e^72 N m of passive MTP torque at (10, 40, 35) deg)
+// once gave 2e17 N m of passive MTP torque at (10, 40, 35) deg)
 TEST(TouchdownState, ForefootPointsForwardOverAPostureGrid) {
   const Model m(kanegen_model_drop_jump_compliant());
   const DropJumpSetup s = thesis_setup(m);
