@@ -78,9 +78,9 @@ void set_profiles(simulate::DropJumpSetup& s, const std::vector<double>& x) {
   }
 }
 
-std::vector<double> profiles_of(const simulate::DropJumpSetup& s) {
+std::vector<double> profiles_of(const biomech::ActivationSet& a) {
   std::vector<double> x;
-  for (const auto& p : s.activations.profiles) x.insert(x.end(), {p.a0, p.a1, p.a2, p.ts1, p.tr1, p.tp, p.tr2});
+  for (const auto& p : a.profiles) x.insert(x.end(), {p.a0, p.a1, p.a2, p.ts1, p.tr1, p.tp, p.tr2});
   return x;
 }
 
@@ -152,10 +152,9 @@ int main(int argc, char** argv) {
     in->touchdown = simulate::touchdown_state(in->model, in->setup.p,
                                               simulate::load_touchdown((data / "touchdown.toml").string()));
     in->options.t_end = 1.0;  // a simulation still on the ground at 1 s is scored by its CoM height
-    std::vector<double> x0 = profiles_of(in->setup);
+    std::vector<double> x0 = profiles_of(in->setup.activations);
     if (!start.empty()) {
-      x0 = profiles_of(simulate::DropJumpSetup{in->setup.generators,
-                                               biomech::load_activations(start, in->setup.generators), {}, {}, {}});
+      x0 = profiles_of(biomech::load_activations(start, in->setup.generators));
       // a start outside the bounds (e.g. a0 > 0.5) is clipped into them
       const auto [lo, hi] = MaxJumpHeight{in}.get_bounds();
       for (std::size_t i = 0; i < x0.size(); ++i) x0[i] = std::clamp(x0[i], lo[i], hi[i]);

@@ -115,11 +115,7 @@ void add_compare_command(CLI::App& app) {
     B.path = o->b;
     for (Side* s : {&A, &B}) s->spec = gen::load_any_model_spec(s->path, &s->warnings);
     add_point_outputs(A, B);
-    for (Side* s : {&A, &B}) {
-      s->rm.generated = gen::generate_model_from_spec(s->spec, s->path);
-      s->rm.library = compile_and_load(s->rm.generated.code, s->rm.generated.system.name);
-      s->rm.model = std::make_unique<Model>(s->rm.library->abi());
-    }
+    for (Side* s : {&A, &B}) s->rm = make_runnable(gen::generate_model_from_spec(s->spec, s->path));
     const Model& ma = *A.rm.model;
     const Model& mb = *B.rm.model;
     nlohmann::json out;

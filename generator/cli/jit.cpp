@@ -118,13 +118,18 @@ std::shared_ptr<ModelLibrary> compile_and_load(const gen::GeneratedCode& code, c
   return ModelLibrary::open(so.string());
 }
 
-RunnableModel load_runnable_model(const std::string& model_path) {
+RunnableModel make_runnable(gen::GeneratedModel generated) {
   RunnableModel r;
-  r.generated = gen::generate_model(model_path);
-  for (const auto& w : r.generated.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+  r.generated = std::move(generated);
   r.library = compile_and_load(r.generated.code, r.generated.system.name);
   r.model = std::make_unique<Model>(r.library->abi());
   return r;
+}
+
+RunnableModel load_runnable_model(const std::string& model_path) {
+  gen::GeneratedModel g = gen::generate_model(model_path);
+  for (const auto& w : g.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+  return make_runnable(std::move(g));
 }
 
 }  // namespace kanegen::cli

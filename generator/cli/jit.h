@@ -24,6 +24,8 @@ std::string cache_dir();
 // compiler's message on failure
 std::shared_ptr<ModelLibrary> compile_and_load(const gen::GeneratedCode& code, const std::string& name);
 
+// compile + load generated equations
+RunnableModel make_runnable(gen::GeneratedModel generated);
 // generate + compile + load a model file (throws gen::ModelError for model errors)
 RunnableModel load_runnable_model(const std::string& model_path);
 

@@ -21,6 +21,8 @@
 #include <ginac/ginac.h>
 
 #include "kanegen/gen/spec.h"
+#include "kanegen/gen/system.h"
+#include "vec3.h"
 
 namespace kanegen::gen {
 namespace {
@@ -99,32 +101,7 @@ ex decimal(const std::string& text) {
   return e10 >= 0 ? ex(v * GiNaC::pow(GiNaC::numeric(10), e10)) : ex(v / GiNaC::pow(GiNaC::numeric(10), -e10));
 }
 
-V3 zero3() { return {0, 0, 0}; }
-V3 cross3(const V3& a, const V3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-using M3 = std::array<V3, 3>;  // rows
-M3 eye() { return {V3{1, 0, 0}, V3{0, 1, 0}, V3{0, 0, 1}}; }
-M3 simple(int axis, const ex& angle) {  // columns: the rotated frame's unit vectors
-  M3 R = eye();
-  int a = (axis + 1) % 3, b = (axis + 2) % 3;
-  R[a][a] = GiNaC::cos(angle);
-  R[a][b] = -GiNaC::sin(angle);
-  R[b][a] = GiNaC::sin(angle);
-  R[b][b] = GiNaC::cos(angle);
-  return R;
-}
-M3 mat_mul(const M3& A, const M3& B) {
-  M3 C;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) C[i][j] = A[i][0] * B[0][j] + A[i][1] * B[1][j] + A[i][2] * B[2][j];
-  return C;
-}
-V3 mat_vec(const M3& A, const V3& v) {
-  V3 o;
-  for (int i = 0; i < 3; ++i) o[i] = A[i][0] * v[0] + A[i][1] * v[1] + A[i][2] * v[2];
-  return o;
-}
+using M3 = Mat3;  // rows
 
 struct Value {
   bool is_vec = false;
@@ -463,7 +440,7 @@ class Importer {
     if (!a.is_vec) return Value{false, a.s + b.s, {}};
     Vec v = a.v;
     for (auto& [f, c] : b.v) {
-      auto& d = v.emplace(f, zero3()).first->second;
+      auto& d = v.emplace(f, vec3::zero3()).first->second;
       for (int k = 0; k < 3; ++k) d[k] += c[k];
     }
     return Value{true, 0, clean(v)};
@@ -522,7 +499,7 @@ class Importer {
     if (!k.empty() && k.back() >= '1' && k.back() <= '3') {
       Place* p = place(name.substr(0, name.size() - 1));
       if (p && p->frame >= 0) {
-        V3 e = zero3();
+        V3 e = vec3::zero3();
         e[k.back() - '1'] = 1;
         return Vec{{p->frame, e}};
       }
@@ -622,7 +599,7 @@ class Importer {
   }
   // R_FG: G's unit vectors in F components, same-axis rotations combined into angle sums
   M3 dcm(int F, int G) {
-    if (F == G) return eye();
+    if (F == G) return vec3::identity();
     auto key = std::make_pair(F, G);
     if (auto it = dcm_.find(key); it != dcm_.end()) return it->second;
     const auto& pf = path(F);
@@ -636,15 +613,15 @@ class Importer {
     };
     for (size_t k = pf.size(); k-- > common;) push(pf[k].axis, -pf[k].angle);
     for (size_t k = common; k < pg.size(); ++k) push(pg[k].axis, pg[k].angle);
-    M3 R = eye();
+    M3 R = vec3::identity();
     for (auto& [axis, angle] : seq)
-      if (!angle.is_zero()) R = mat_mul(R, simple(axis, angle));
+      if (!angle.is_zero()) R = vec3::mul(R, vec3::simple_rotation(axis, angle));
     return dcm_[key] = R;
   }
   V3 in_frame(const Vec& v, int F) {
-    V3 o = zero3();
+    V3 o = vec3::zero3();
     for (auto& [g, c] : v) {
-      V3 x = mat_vec(dcm(F, g), c);
+      V3 x = vec3::mul(dcm(F, g), c);
       for (int k = 0; k < 3; ++k) o[k] += x[k];
     }
     return o;
@@ -652,7 +629,7 @@ class Importer {
   Vec angular_velocity(int f) {
     Vec w;
     for (const Step& s : path(f)) {
-      V3 e = zero3();
+      V3 e = vec3::zero3();
       e[s.axis] = dt(s.angle);
       w = add(Value{true, 0, w}, Value{true, 0, Vec{{s.frame, e}}}).v;
     }
@@ -671,7 +648,7 @@ class Importer {
   }
   Vec cross(const Vec& a, const Vec& b) {
     Vec o;
-    for (auto& [f, c] : a) o = add(Value{true, 0, o}, Value{true, 0, Vec{{f, cross3(c, in_frame(b, f))}}}).v;
+    for (auto& [f, c] : a) o = add(Value{true, 0, o}, Value{true, 0, Vec{{f, vec3::cross(c, in_frame(b, f))}}}).v;
     return o;
   }
   // d/dt in frame A
@@ -682,7 +659,7 @@ class Importer {
       V3 d{dt(c[0]), dt(c[1]), dt(c[2])};
       Vec w = add(Value{true, 0, angular_velocity(f)}, neg(Value{true, 0, wa})).v;
       V3 wf = in_frame(w, f);
-      V3 x = cross3(wf, c);
+      V3 x = vec3::cross(wf, c);
       o = add(Value{true, 0, o}, Value{true, 0, Vec{{f, {d[0] + x[0], d[1] + x[1], d[2] + x[2]}}}}).v;
     }
     return o;
@@ -1445,10 +1422,7 @@ class Importer {
       d.assigned = true;
       d.assigned_line = s.assigned_line;
     }
-    for (auto& k : dt_pending_) {
-      Scalar& d = scalars_.at(key(scalars_.at(k).name + "_dt"));
-      d.value = fin(d.value);
-    }
+    // every assigned scalar, the _dt ones included, in final form
     for (auto& [k, s] : scalars_)
       if (s.assigned) s.value = fin(s.value);
     resolving_ = true;
@@ -1660,7 +1634,7 @@ class Importer {
   // a vector as (frame, components): its one frame, or the newtonian frame
   std::pair<int, V3> single(const Vec& v) {
     Vec f = fin(v);
-    if (f.empty()) return {0, zero3()};
+    if (f.empty()) return {0, vec3::zero3()};
     if (f.size() == 1) return {f.begin()->first, f.begin()->second};
     return {0, in_frame(f, 0)};
   }

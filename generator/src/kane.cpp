@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include "vec3.h"
+
 namespace kanegen::gen {
 namespace {
 
@@ -20,38 +22,7 @@ bool is_trivial(const ex& e) {
   return false;
 }
 
-Vec3 zero3() { return {0, 0, 0}; }
-Vec3 add(const Vec3& a, const Vec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
-Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-Vec3 scale(const ex& k, const Vec3& a) { return {k * a[0], k * a[1], k * a[2]}; }
-ex dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-Vec3 cross(const Vec3& a, const Vec3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-Vec3 mul(const Mat3& R, const Vec3& v) {  // R v
-  Vec3 o;
-  for (int i = 0; i < 3; ++i) o[i] = R[i][0] * v[0] + R[i][1] * v[1] + R[i][2] * v[2];
-  return o;
-}
-Vec3 mul_t(const Mat3& R, const Vec3& v) {  // R^T v
-  Vec3 o;
-  for (int i = 0; i < 3; ++i) o[i] = R[0][i] * v[0] + R[1][i] * v[1] + R[2][i] * v[2];
-  return o;
-}
-bool is_zero(const Vec3& v) { return v[0].is_zero() && v[1].is_zero() && v[2].is_zero(); }
-Mat3 identity() { return {{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}}; }
-
-// R_PC of a simple rotation: columns are C's unit vectors in P components
-Mat3 simple_rotation(int axis, const ex& angle) {
-  ex c = GiNaC::cos(angle), s = GiNaC::sin(angle);
-  Mat3 R = identity();
-  int a = (axis + 1) % 3, b = (axis + 2) % 3;
-  R[a][a] = c;
-  R[a][b] = -s;
-  R[b][a] = s;
-  R[b][b] = c;
-  return R;
-}
+using namespace vec3;  // zero3, add, sub, scale, dot, cross, mul, mul_t, is_zero, identity, simple_rotation
 
 // kinematic state of a frame, vectors in its own components
 struct FrameKin {

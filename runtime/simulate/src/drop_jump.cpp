@@ -54,25 +54,27 @@ DropJumpRhs::DropJumpRhs(const Model& model, const DropJumpSetup& setup, const D
   }
   for (int i = 0; i < 3; ++i) {
     const std::string n = kPoint[i];
-    ipx_[i] = need(model.output_index("pop" + n + "_x"), "output pop" + n + "_x", model);
-    ipy_[i] = need(model.output_index("pop" + n + "_y"), "output pop" + n + "_y", model);
-    ivx_[i] = need(model.output_index("vop" + n + "_x"), "output vop" + n + "_x", model);
-    ivy_[i] = need(model.output_index("vop" + n + "_y"), "output vop" + n + "_y", model);
+    const char* names[4] = {"pop", "pop", "vop", "vop"};
+    for (int k = 0; k < 4; ++k) {
+      const std::string o = names[k] + n + (k % 2 ? "_y" : "_x");
+      pt_[i][k] = need(model.output_index(o), "output " + o, model);
+    }
     iry_[i] = need(model.input_index("ry" + n), "input ry" + n, model);
     irz_[i] = need(model.input_index("rz" + n), "input rz" + n, model);
   }
-  // the model's "contact" output group, when it holds the twelve contact outputs
+  // the model's "contact" output group, when it holds the twelve contact outputs: pt_ then
+  // indexes into the group's own values
   const int g = model.output_group_index("contact");
   if (g >= 0) {
     const kanegen_output_group& grp = model.output_group(g);
-    std::vector<int> have(grp.outputs, grp.outputs + grp.n);
-    bool complete = true;
     for (int i = 0; i < 3; ++i)
-      for (int idx : {ipx_[i], ipy_[i], ivx_[i], ivy_[i]})
-        complete = complete && std::find(have.begin(), have.end(), idx) != have.end();
-    if (!complete)
-      throw std::runtime_error(fmt::format("drop-jump driver: output group 'contact' of model '{}' lacks some of "
-                                           "pop1/3/5_x/_y, vop1/3/5_x/_y", model.name()));
+      for (int& idx : pt_[i]) {
+        const int* at = std::find(grp.outputs, grp.outputs + grp.n, idx);
+        if (at == grp.outputs + grp.n)
+          throw std::runtime_error(fmt::format("drop-jump driver: output group 'contact' of model '{}' lacks "
+                                               "output '{}'", model.name(), model.output_names()[idx]));
+        idx = static_cast<int>(at - grp.outputs);
+      }
     contact_group_ = &grp;
     group_out_.assign(grp.n, 0.0);
   }
@@ -81,13 +83,15 @@ DropJumpRhs::DropJumpRhs(const Model& model, const DropJumpSetup& setup, const D
 void DropJumpRhs::points(double t, const double* y, std::array<biomech::PointState, 3>& s) noexcept {
   // position and velocity outputs only: they do not depend on u' (zeros) or r. With the model's
   // output group "contact" only those are evaluated (into y_out_ at their own indices)
+  const double* v = y_out_.data();
   if (contact_group_) {
     contact_group_->evaluate(t, y, y + nq_, zeros_.data(), r_.data(), setup_.p.data(), group_out_.data());
-    for (int k = 0; k < contact_group_->n; ++k) y_out_[contact_group_->outputs[k]] = group_out_[k];
+    v = group_out_.data();
   } else {
     model_.abi().outputs(t, y, y + nq_, zeros_.data(), r_.data(), setup_.p.data(), y_out_.data());
   }
-  for (int i = 0; i < 3; ++i) s[i] = {y_out_[ipx_[i]], y_out_[ipy_[i]], y_out_[ivx_[i]], y_out_[ivy_[i]]};
+  // pt_[i] = the indices of point i's y, z, ydot, zdot in v
+  for (int i = 0; i < 3; ++i) s[i] = {v[pt_[i][0]], v[pt_[i][1]], v[pt_[i][2]], v[pt_[i][3]]};
 }
 
 void DropJumpRhs::point_heights(double t, const double* y, double* z) noexcept {
@@ -365,6 +369,17 @@ DropJumpResult simulate_drop_jump(const Model& model, const DropJumpSetup& setup
   constexpr double kClampBurstWindow = 1e-4;  // s
   std::array<int, 3> clamp_burst{};
   std::array<double, 3> clamp_last{-1, -1, -1};
+  // point i touched down (on) or lifted off at t, found by an event or at an output time: its
+  // contact flag, its anchor (the first touch holds unless reanchor_each_touch) and its clamp event
+  auto set_contact = [&](int i, bool on, double t) {
+    contact[i] = on;
+    if (on) {
+      if (!rhs.anchors()[i].touched || reanchor) rhs.anchors()[i] = {true, ps[i].y};
+      if (!std::isfinite(res.first_touchdown_s)) res.first_touchdown_s = t;
+    }
+    rhs.set_clamp_event(i, true);
+    clamp_burst[i] = 0;
+  };
   observe(0.0, true);
   double t = 0, last_restart_t = -1;
   bool done = false;
@@ -400,8 +415,9 @@ DropJumpResult simulate_drop_jump(const Model& model, const DropJumpSetup& setup
       // the clamp of a point's vertical force can chatter: where the damper would pull (the point
       // rising at about (k1 + k2|z|)/c with the body's free motion slower), the force slides along
       // zero and every step crosses it. After kClampBurst clamp events of one point, each within
-      // kClampBurstWindow of the one before, the point's clamp event is switched off (CVODE steps over the kink as it did before the clamp
-      // was an event) until that point's next touchdown or lift-off.
+      // kClampBurstWindow of the one before, the point's clamp event is switched off (CVODE steps
+      // over the kink, as it did before the clamp was an event) until that point's next touchdown
+      // or lift-off.
       for (int i = 0; i < 3; ++i) {
         if (found[4 + i] != 0) {
           clamp_burst[i] = t - clamp_last[i] < kClampBurstWindow ? clamp_burst[i] + 1 : 1;
@@ -411,19 +427,8 @@ DropJumpResult simulate_drop_jump(const Model& model, const DropJumpSetup& setup
             ++res.clamp_events_suspended;
           }
         }
-        if (found[i] != 0) {
-          rhs.set_clamp_event(i, true);
-          clamp_burst[i] = 0;
-        }
-      }
-      for (int i = 0; i < 3; ++i) {
-        if (found[i] < 0) {  // height decreasing through 0: touchdown
-          contact[i] = true;
-          if (!rhs.anchors()[i].touched || reanchor) rhs.anchors()[i] = {true, ps[i].y};
-          if (!std::isfinite(res.first_touchdown_s)) res.first_touchdown_s = t;
-        } else if (found[i] > 0) {
-          contact[i] = false;  // lift-off (the anchor stays unless reanchor_each_touch)
-        }
+        // height through 0: decreasing is a touchdown, increasing a lift-off
+        if (found[i] != 0) set_contact(i, found[i] < 0, t);
       }
       observe(t, false);
       if (tracker.update(t, contact) && opt.stop_at_takeoff) {
@@ -440,17 +445,8 @@ DropJumpResult simulate_drop_jump(const Model& model, const DropJumpSetup& setup
     // output time: refresh the contact state where a root was missed (|z| clear of 0)
     rhs.points(t, y, ps);
     for (int i = 0; i < 3; ++i) {
-      const bool was = contact[i];
-      if (ps[i].z < -1e-9 && !contact[i]) {
-        contact[i] = true;
-        if (!rhs.anchors()[i].touched || reanchor) rhs.anchors()[i] = {true, ps[i].y};
-      } else if (ps[i].z > 1e-9) {
-        contact[i] = false;
-      }
-      if (contact[i] != was) {  // a touchdown or lift-off the root finding missed: as at an event
-        rhs.set_clamp_event(i, true);
-        clamp_burst[i] = 0;
-      }
+      if (ps[i].z < -1e-9 && !contact[i]) set_contact(i, true, t);
+      else if (ps[i].z > 1e-9 && contact[i]) set_contact(i, false, t);
     }
     observe(t, true);
     if (tracker.update(t, contact) && opt.stop_at_takeoff) {
@@ -514,6 +510,12 @@ DropJumpSetup load_thesis_setup(const std::string& data_dir, const Model& model)
   s.passive.bilateral_factor = s.generators.bilateral_factor;
   s.p = model.default_parameters();
   set_table_7_10(model, s.p);
+  // the passive moments' angle zeros from the model's rear-foot angle (the MTP->ankle line above the sole)
+  const int it = model.parameter_index("thetarfoot");
+  if (it >= 0) {
+    s.passive.ankle_neutral_rad = 1.5707963267948966 + s.p[it];
+    s.passive.mtp_flat_rad = -s.p[it];
+  }
   return s;
 }
 

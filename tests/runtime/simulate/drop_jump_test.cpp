@@ -251,6 +251,26 @@ std::size_t col(const DropJumpResult& r, const std::string& n) {
   return 0;
 }
 
+// total mass (kg) from the model's own momentum output at the state st
+double total_mass(const Model& m, const DropJumpSetup& s, const ModelState& st) {
+  std::vector<double> y(m.ny()), z(m.nu(), 0.0), in(m.nr(), 0.0);
+  m.abi().outputs(0.0, st.q.data(), st.u.data(), z.data(), in.data(), s.p.data(), y.data());
+  return y[m.output_index("LMOM_y")] / y[m.output_index("vocm_y")];
+}
+
+// impulse-momentum from touchdown to take-off at every sample, with the ground impulse the driver
+// integrates (a quadrature of the applied ground force, so impacts between samples count):
+// Delta v_CoM = J / m, minus g t vertically, to 2e-3 m/s
+void expect_momentum_balance(const Model& m, const DropJumpSetup& s, const ModelState& st, const DropJumpResult& r) {
+  const double mass = total_mass(m, s, st), g = std::fabs(s.p[m.parameter_index("g")]);
+  const std::size_t it = col(r, "time_s"), ivy = col(r, "com_vy_m_s"), ivx = col(r, "com_vx_m_s"),
+                    ijy = col(r, "impulse_y_Ns"), ijz = col(r, "impulse_z_Ns");
+  for (const auto& row : r.rows) {
+    EXPECT_NEAR(row[ivy] - r.rows[0][ivy], row[ijz] / mass - g * row[it], 2e-3) << "t = " << row[it];
+    EXPECT_NEAR(row[ivx] - r.rows[0][ivx], row[ijy] / mass, 2e-3) << "t = " << row[it];
+  }
+}
+
 // the thesis run obeys contact and momentum physics: ground force only with a point below ground, and
 // the CoM velocity change equals the ground impulse over the mass minus g t (Newton, both directions)
 TEST(DropJump, ThesisRunObeysContactAndMomentum) {
@@ -260,27 +280,15 @@ TEST(DropJump, ThesisRunObeysContactAndMomentum) {
   const ModelState& st = run.st;
   const DropJumpResult& r = run.r;
   ASSERT_TRUE(r.taken_off);
-  // total mass from the model's own momentum output at touchdown
-  std::vector<double> y(m.ny()), z(m.nu(), 0.0), in(m.nr(), 0.0);
-  m.abi().outputs(0.0, st.q.data(), st.u.data(), z.data(), in.data(), s.p.data(), y.data());
-  const double mass = y[m.output_index("LMOM_y")] / y[m.output_index("vocm_y")];
-  EXPECT_NEAR(mass, 88.6, 1.5);  // the subject (§3.3: 88.6 kg) with shoes
-  const double g = std::fabs(s.p[m.parameter_index("g")]);
+  EXPECT_NEAR(total_mass(m, s, st), 88.6, 1.5);  // the subject (§3.3: 88.6 kg) with shoes
   const std::size_t it = col(r, "time_s"), ifz = col(r, "grf_z_N"), ify = col(r, "grf_y_N"),
-                    ivy = col(r, "com_vy_m_s"), ivx = col(r, "com_vx_m_s"), ic = col(r, "compression_toe_m");
+                    ic = col(r, "compression_toe_m");
   for (const auto& row : r.rows)
     if (row[ic] == 0 && row[ic + 1] == 0 && row[ic + 2] == 0) {
       EXPECT_EQ(row[ifz], 0.0) << "vertical ground force without contact at t = " << row[it];
       EXPECT_EQ(row[ify], 0.0) << "horizontal ground force without contact at t = " << row[it];
     }
-  // impulse-momentum from touchdown to take-off, with the ground impulse the driver integrates
-  // (a quadrature of the applied ground force, so impacts between samples count)
-  const std::size_t ijy = col(r, "impulse_y_Ns"), ijz = col(r, "impulse_z_Ns");
-  for (const auto& row : r.rows) {
-    const double T = row[it];
-    EXPECT_NEAR(row[ivy] - r.rows[0][ivy], row[ijz] / mass - g * T, 2e-3) << "t = " << T;
-    EXPECT_NEAR(row[ivx] - r.rows[0][ivx], row[ijy] / mass, 2e-3) << "t = " << T;
-  }
+  expect_momentum_balance(m, s, st, r);
 }
 
 // the Schur-complement Newton solver (cvode_session.cpp) against CVODE's own dense LU: the same
@@ -340,16 +348,7 @@ TEST(DropJump, OptimisedActivationsJump) {
   EXPECT_GT(r.takeoff_com_vy, 1.0);
   EXPECT_GT(r.jump_height_m, 0.3);
   EXPECT_GT(r.max_compression_m[2], 0.0);  // the heel lands
-  std::vector<double> y(m.ny()), z(m.nu(), 0.0), in(m.nr(), 0.0);
-  m.abi().outputs(0.0, st.q.data(), st.u.data(), z.data(), in.data(), s.p.data(), y.data());
-  const double mass = y[m.output_index("LMOM_y")] / y[m.output_index("vocm_y")];
-  const double g = std::fabs(s.p[m.parameter_index("g")]);
-  const std::size_t it = col(r, "time_s"), ivy = col(r, "com_vy_m_s"), ivx = col(r, "com_vx_m_s"),
-                    ijy = col(r, "impulse_y_Ns"), ijz = col(r, "impulse_z_Ns");
-  for (const auto& row : r.rows) {
-    EXPECT_NEAR(row[ivy] - r.rows[0][ivy], row[ijz] / mass - g * row[it], 2e-3) << "t = " << row[it];
-    EXPECT_NEAR(row[ivx] - r.rows[0][ivx], row[ijy] / mass, 2e-3) << "t = " << row[it];
-  }
+  expect_momentum_balance(m, s, st, r);
 }
 
 // what the thesis run should show and does not (docs/simulation.md, "Why the thesis run does not

@@ -156,7 +156,8 @@ class DropJumpRhs {
   const kanegen_output_group* contact_group_ = nullptr;  // the model's "contact" output group, if any
   std::array<double, 6> jq_{}, ju_{}, tau_{};
   std::array<int, 6> iq_{}, iu_{}, itau_{};
-  std::array<int, 3> ipx_{}, ipy_{}, ivx_{}, ivy_{}, iry_{}, irz_{};
+  std::array<int, 3> iry_{}, irz_{};
+  std::array<std::array<int, 4>, 3> pt_{};  // point i's y, z, ydot, zdot: index into the outputs or the group
   std::array<biomech::ContactAnchor, 3> anchors_{};
   std::array<bool, 3> clamp_root_on_{true, true, true};
   long evaluations_ = 0;
