@@ -15,8 +15,8 @@
 #include "drop_jump_compliant.h"
 #include "drop_jump_pin.h"
 #include "jit.h"
-#include "kanegen/biomech/data.h"
-#include "kanegen/simulate/drop_jump.h"
+#include "kanegen/simulate/simulation.h"
+#include "legacy_drop_jump.h"
 #include "kanegen/dynamics.h"
 #include "kanegen/gen/pipeline.h"
 #include "reference/chain_models.h"
@@ -106,26 +106,35 @@ Case measure(const std::string& name, const std::string& toml, int repeats, cons
   return c;
 }
 
-// one whole drop-jump simulation (touchdown to take-off), best of `repeats`
-Case measure_simulation(const std::string& name, const kanegen::Model& m, int repeats) {
+// one whole drop-jump simulation (touchdown to take-off) of a thesis scenario, best of `repeats`:
+// the scenario simulation, or (reference) the reference driver of tests/reference on the same data
+// and trajectory
+Case measure_simulation(const std::string& name, const kanegen::Model& m, const std::string& scenario, bool reference,
+                        int repeats) {
   using namespace kanegen;
-  const std::string data = std::string(KANEGEN_SOURCE_DIR) + "/models/drop_jump/data/";
-  // the setup of examples/thesis (passive moments of both legs included)
-  simulate::DropJumpSetup setup = simulate::load_thesis_setup(data, m);
-  const simulate::TouchdownPosture td = simulate::load_touchdown(data + "touchdown.toml");
-  simulate::DropJumpOptions opt;
+  const simulate::ScenarioFile file = simulate::ScenarioFile::load(std::string(KANEGEN_SOURCE_DIR) + "/examples/thesis/" + scenario);
+  const simulate::Simulation sim = simulate::resolve_simulation(file, m);
+  const legacy::DropJumpSetup setup = legacy::setup_of(sim, true);
   Case c;
   c.name = name;
   c.dof = m.nu();
   c.sim_ms = 1e300;
   for (int i = 0; i < repeats; ++i) {
     auto t0 = clock_type::now();
-    auto r = simulate::simulate_drop_jump(m, setup, simulate::touchdown_state(m, setup.p, td), opt);
+    long rhs = 0, steps = 0, jac = 0, newton = 0;
+    if (reference) {
+      const auto r = legacy::simulate_drop_jump(m, setup, legacy::touchdown_state(m, setup.p, legacy::touchdown_of(file, sim, true)),
+                                                legacy::options_of(sim));
+      rhs = r.rhs_evaluations, steps = r.steps, jac = r.jacobians, newton = r.newton_iterations;
+    } else {
+      const auto r = simulate::simulate(sim, simulate::initial_state(sim));
+      rhs = r.rhs_evaluations, steps = r.steps, jac = r.jacobians, newton = r.newton_iterations;
+    }
     c.sim_ms = std::min(c.sim_ms, std::chrono::duration<double, std::milli>(clock_type::now() - t0).count());
-    c.sim_rhs_evaluations = r.rhs_evaluations;
-    c.sim_steps = r.steps;
-    c.sim_jacobians = r.jacobians;
-    c.sim_newton = r.newton_iterations;
+    c.sim_rhs_evaluations = rhs;
+    c.sim_steps = steps;
+    c.sim_jacobians = jac;
+    c.sim_newton = newton;
   }
   return c;
 }
@@ -171,8 +180,10 @@ int main(int argc, char** argv) {
   }
   // whole drop-jump simulations
   kanegen::Model compliant(kanegen_model_drop_jump_compliant()), pin(kanegen_model_drop_jump_pin());
-  cases.push_back(measure_simulation("drop_jump_compliant_sim", compliant, 3));
-  cases.push_back(measure_simulation("drop_jump_pin_sim", pin, 3));
+  cases.push_back(measure_simulation("drop_jump_compliant_sim", compliant, "drop_jump.toml", false, 5));
+  cases.push_back(measure_simulation("drop_jump_compliant_reference", compliant, "drop_jump.toml", true, 5));
+  cases.push_back(measure_simulation("drop_jump_pin_sim", pin, "drop_jump_pin.toml", false, 5));
+  cases.push_back(measure_simulation("drop_jump_pin_reference", pin, "drop_jump_pin.toml", true, 5));
   fmt::print("{:<24} {:>4} {:>14} {:>10} {:>10} {:>10} {:>9} {:>9} {:>10}\n", "case", "dof", "derive+emit s",
              "derive s", "emit s", "compile s", "ops", "M,F ns", "rhs ns");
   for (const auto& c : cases) {

@@ -30,7 +30,8 @@ add_executable(kanegen
   cli/cmd_spectral.cpp
   cli/cmd_import.cpp
   cli/cmd_compare.cpp
+  cli/cmd_run.cpp
 )
-target_link_libraries(kanegen PRIVATE kanegen::jit kanegen::signal CLI11::CLI11 fmt::fmt
+target_link_libraries(kanegen PRIVATE kanegen::jit kanegen::signal kanegen::simulate CLI11::CLI11 fmt::fmt
   nlohmann_json::nlohmann_json)
 install(TARGETS kanegen)

@@ -4,8 +4,10 @@ kanegen_runtime_library(runtime
   src/dynamics.cpp
   src/integrate.cpp
   src/cvode_session.cpp
+  src/event_loop.cpp
   src/loader.cpp
   src/csv.cpp
+  src/atomic_file.cpp
 )
 target_link_libraries(kanegen_runtime PUBLIC Eigen3::Eigen fmt::fmt
   SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense
@@ -19,4 +21,5 @@ add_subdirectory(biomech)
 
 # the drop-jump simulation driver (thesis §7.4)
 add_subdirectory(simulate)
+add_subdirectory(data)
 

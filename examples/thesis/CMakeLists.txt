@@ -1,7 +1,4 @@
-# the thesis drop-jump run (issue 4 item 7): run with examples/thesis/run OUTDIR
-add_executable(kanegen_thesis_run ${CMAKE_CURRENT_LIST_DIR}/thesis_run.cpp)
-target_link_libraries(kanegen_thesis_run PRIVATE kanegen::simulate kanegen::biomech
-  kanegen::model_drop_jump_compliant kanegen::model_drop_jump_pin)
+# the thesis drop jump itself is scenario files run by kanegen run (examples/thesis/run OUTDIR)
 
 # the touchdown-posture scan (docs/simulation.md)
 add_executable(kanegen_posture_scan ${CMAKE_CURRENT_LIST_DIR}/posture_scan.cpp)
@@ -11,7 +8,7 @@ target_link_libraries(kanegen_posture_scan PRIVATE kanegen::simulate kanegen::mo
 find_package(pagmo CONFIG QUIET)
 if(pagmo_FOUND)
   add_executable(kanegen_optimise_jump ${CMAKE_CURRENT_LIST_DIR}/optimise_jump.cpp)
-  target_link_libraries(kanegen_optimise_jump PRIVATE kanegen::simulate kanegen::biomech Pagmo::pagmo
+  target_link_libraries(kanegen_optimise_jump PRIVATE kanegen::simulate Pagmo::pagmo
     kanegen::model_drop_jump_compliant kanegen::model_drop_jump_pin)
 else()
   message(STATUS "kanegen: pagmo not found, examples/thesis/optimise_jump not built (Debian: libpagmo-dev)")

@@ -1,13 +1,13 @@
-// Can the thesis model jump from the estimated touchdown state? The 105 activation parameters (15
-// generators x a0, a1, a2, ts1, tr1, tp, tr2) are optimised for jump height with pagmo's CMA-ES,
-// within the bounds of thesis §7.5.2 (a0 <= 0.5, ts1 >= -50 ms, ramps >= 70 ms, levels 0..1), starting
-// from Appendix 5. Everything else (model, Table 7.10, torque generators, touchdown state) is the
-// thesis run's. This separates "the model cannot jump" from "the Appendix 5 activations, fitted with
+// Can the thesis model jump from the estimated touchdown state? The 105 activation parameters of the
+// scenario (activation.<actuator>.a0, a1, a2, ts1, tr1, tp, tr2 for 15 actuators) are optimised for
+// jump height with pagmo's CMA-ES, within the bounds of thesis §7.5.2 (a0 <= 0.5, ts1 >= -50 ms,
+// ramps >= 70 ms, levels 0..1), starting from the scenario's (Appendix 5). Everything else is the
+// scenario's. This separates "the model cannot jump" from "the Appendix 5 activations, fitted with
 // the thesis' own touchdown state, do not transfer to the estimated one" (docs/simulation.md).
-//   optimise_jump DATA_DIR OUTDIR [--model compliant|pin] [--generations N] [--islands N] [--seed S]
-//                 [--start ACTIVATIONS.toml]
-// prints the best jump height after every generation and rewrites OUTDIR/activations_optimised.toml
-// (the checkpoint: the best activations so far) each time; at the end OUTDIR/summary.json and
+//   optimise_jump SCENARIO OUTDIR [--generations N] [--islands N] [--seed S] [--start ACTIVATIONS.toml]
+// SCENARIO: examples/thesis/drop_jump.toml (compliant) or drop_jump_pin.toml. Prints the best jump
+// height after every generation and rewrites OUTDIR/activations_optimised.toml (the checkpoint: the
+// best activations so far, a scenario fragment) each time; at the end OUTDIR/summary.json and
 // OUTDIR/timeseries.csv of the best. Stopped, it resumes from the checkpoint with --start (from its
 // best point: CMA-ES's covariance is not saved).
 #include <algorithm>
@@ -27,8 +27,7 @@
 
 #include "drop_jump_compliant.h"
 #include "drop_jump_pin.h"
-#include "kanegen/biomech/data.h"
-#include "kanegen/simulate/drop_jump.h"
+#include "kanegen/simulate/simulation.h"
 
 using namespace kanegen;
 namespace fs = std::filesystem;
@@ -41,28 +40,28 @@ std::string fmt_double(double v) {
   return b;
 }
 
-constexpr int kPer = 7;  // a0, a1, a2, ts1, tr1, tp, tr2
+constexpr int kPer = 7;
+const char* kKeys[kPer] = {"a0", "a1", "a2", "ts1", "tr1", "tp", "tr2"};
 
 // the shared, read-only inputs of every fitness evaluation
 struct Inputs {
   Model model;
-  simulate::DropJumpSetup setup;
-  simulate::ModelState touchdown;
-  simulate::DropJumpOptions options;
+  simulate::ScenarioFile file;
+  std::vector<std::string> names;  // the varied numbers' dotted names (105)
 };
 
-// the activations x (105) in the format of activation_appendix5.toml, written to a temporary file
-// and renamed, so that an interrupted run leaves the previous checkpoint whole
-void write_activations(const fs::path& path, const simulate::DropJumpSetup& s, const std::vector<double>& x,
-                       const std::string& header) {
+// the activations x (105) as a scenario fragment, written to a temporary file and renamed, so that
+// an interrupted run leaves the previous checkpoint whole
+void write_activations(const fs::path& path, const Inputs& in, const std::vector<double>& x, const std::string& header) {
   const fs::path tmp = path.string() + ".tmp";
   {
     std::ofstream f(tmp);
-    f << header << "format = \"kanegen.biomech.activations/1\"\n";
-    const char* keys[kPer] = {"a0", "a1", "a2", "ts1", "tr1", "tp", "tr2"};
-    for (std::size_t g = 0; g < s.generators.generators.size(); ++g) {
-      f << "\n[activation." << s.generators.generators[g].name << "]\n";
-      for (int k = 0; k < kPer; ++k) f << keys[k] << " = " << fmt_double(x[g * kPer + k]) << "\n";
+    f << header << "format = \"kanegen.scenario/1\"\n";
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      const std::string& n = in.names[i];  // activation.<actuator>.<key>
+      const std::size_t dot = n.rfind('.');
+      if (i % kPer == 0) f << "\n[" << n.substr(0, dot) << "]\n";
+      f << n.substr(dot + 1) << " = " << fmt_double(x[i]) << "\n";
     }
     f.close();
     if (!f) throw std::runtime_error("cannot write " + tmp.string());
@@ -70,25 +69,23 @@ void write_activations(const fs::path& path, const simulate::DropJumpSetup& s, c
   fs::rename(tmp, path);
 }
 
-void set_profiles(simulate::DropJumpSetup& s, const std::vector<double>& x) {
-  for (std::size_t g = 0; g < s.activations.profiles.size(); ++g) {
-    const double* v = &x[g * kPer];
-    s.activations.profiles[g] = biomech::make_activation_yeadon_hiley2000(v[0], v[1], v[2], v[3], v[4], v[5], v[6],
-                                                                          s.generators.generators[g].name);
-  }
+// the scenario with the activations x
+simulate::ScenarioFile with(const Inputs& in, const std::vector<double>& x) {
+  simulate::ScenarioFile f = in.file;
+  for (std::size_t i = 0; i < x.size(); ++i) f.set_number(in.names[i], x[i]);
+  return f;
 }
 
-std::vector<double> profiles_of(const biomech::ActivationSet& a) {
-  std::vector<double> x;
-  for (const auto& p : a.profiles) x.insert(x.end(), {p.a0, p.a1, p.a2, p.ts1, p.tr1, p.tp, p.tr2});
-  return x;
+simulate::SimulationResult run(const Inputs& in, const std::vector<double>& x) {
+  const simulate::Simulation sim = simulate::resolve_simulation(with(in, x), in.model);
+  return simulate::simulate(sim, simulate::initial_state(sim));
 }
 
 // jump height (m) of a simulation, and a graded penalty where there is none: a simulation that
 // does not leave the ground by t_end scores below every one that jumps (-2 m), graded by its CoM
 // height at the end, so that a population stuck on the ground still has a direction (CMA-ES stops
 // on a flat population)
-double score(const simulate::DropJumpResult& r) {
+double score(const simulate::SimulationResult& r) {
   if (r.taken_off) return r.jump_height_m;
   double com = 0;
   for (std::size_t c = 0; c < r.columns.size(); ++c)
@@ -99,10 +96,8 @@ double score(const simulate::DropJumpResult& r) {
 struct MaxJumpHeight {
   std::shared_ptr<const Inputs> in;
   std::vector<double> fitness(const std::vector<double>& x) const {
-    simulate::DropJumpSetup s = in->setup;
     try {
-      set_profiles(s, x);
-      return {-score(simulate::simulate_drop_jump(in->model, s, in->touchdown, in->options))};
+      return {-score(run(*in, x))};
     } catch (const std::exception&) {
       return {5.0};  // CVODE failure: worse than no take-off
     }
@@ -112,7 +107,7 @@ struct MaxJumpHeight {
     // span the contact (assumption: the thesis prints none)
     const std::vector<double> lo = {0, 0, 0, -0.05, 0.07, 0, 0.07}, hi = {0.5, 1, 1, 0.3, 0.4, 0.4, 0.4};
     std::vector<double> l, h;
-    for (std::size_t g = 0; g < in->setup.activations.profiles.size(); ++g) {
+    for (std::size_t g = 0; g < in->names.size() / kPer; ++g) {
       l.insert(l.end(), lo.begin(), lo.end());
       h.insert(h.end(), hi.begin(), hi.end());
     }
@@ -125,18 +120,17 @@ struct MaxJumpHeight {
 
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::fprintf(stderr, "usage: %s DATA_DIR OUTDIR [--model compliant|pin] [--generations N] [--islands N] [--seed S]\n",
+    std::fprintf(stderr, "usage: %s SCENARIO OUTDIR [--generations N] [--islands N] [--seed S] [--start FILE]\n",
                  argv[0]);
     return 2;
   }
   try {
-    const fs::path data = argv[1], out = argv[2];
-    std::string which = "compliant", start;
+    const fs::path out = argv[2];
+    std::string start;
     unsigned generations = 40, islands = 2, seed = 1;
     for (int i = 3; i + 1 < argc; i += 2) {
       const std::string a = argv[i], v = argv[i + 1];
-      if (a == "--model") which = v;
-      else if (a == "--generations") generations = static_cast<unsigned>(std::stoul(v));
+      if (a == "--generations") generations = static_cast<unsigned>(std::stoul(v));
       else if (a == "--islands") islands = static_cast<unsigned>(std::stoul(v));
       else if (a == "--seed") seed = static_cast<unsigned>(std::stoul(v));
       else if (a == "--start") start = v;
@@ -145,23 +139,38 @@ int main(int argc, char** argv) {
         return 2;
       }
     }
-    if (which != "compliant" && which != "pin") throw std::runtime_error("--model must be compliant or pin");
-    auto in = std::make_shared<Inputs>(Inputs{
-        Model(which == "pin" ? kanegen_model_drop_jump_pin() : kanegen_model_drop_jump_compliant()), {}, {}, {}});
-    in->setup = simulate::load_thesis_setup(data.string(), in->model);
-    in->touchdown = simulate::touchdown_state(in->model, in->setup.p,
-                                              simulate::load_touchdown((data / "touchdown.toml").string()));
-    in->options.t_end = 1.0;  // a simulation still on the ground at 1 s is scored by its CoM height
-    std::vector<double> x0 = profiles_of(in->setup.activations);
+    simulate::ScenarioFile file = simulate::ScenarioFile::load(argv[1]);
+    file.set("events.t_end_s=1.0");  // a simulation still on the ground at 1 s is scored by its CoM height
+    // the model the scenario names, of the two built in
+    const std::string model_file = simulate::scenario_model(file).file;
+    const bool pin = fs::path(model_file).filename() == "pin.toml";
+    const std::string which = pin ? "pin" : "compliant";
+    if (!pin && fs::path(model_file).filename() != "compliant.toml")
+      throw std::runtime_error("the scenario's model must be models/drop_jump/compliant.toml or pin.toml");
+    auto in = std::make_shared<Inputs>(
+        Inputs{Model(pin ? kanegen_model_drop_jump_pin() : kanegen_model_drop_jump_compliant()), file, {}});
+    const simulate::Simulation sim0 = simulate::resolve_simulation(file, in->model);
+    std::vector<double> x0;
+    for (const auto& g : sim0.actuators.generators.generators)
+      for (const char* k : kKeys) {
+        in->names.push_back("activation." + g.name + "." + k);
+        const simulate::Value* v = file.find(in->names.back());
+        if (!v || !v->is_number()) throw std::runtime_error("the scenario has no " + in->names.back());
+        x0.push_back(v->number);
+      }
     if (!start.empty()) {
-      x0 = profiles_of(biomech::load_activations(start, in->setup.generators));
+      const simulate::ScenarioFile from = simulate::ScenarioFile::load(start);
       // a start outside the bounds (e.g. a0 > 0.5) is clipped into them
       const auto [lo, hi] = MaxJumpHeight{in}.get_bounds();
-      for (std::size_t i = 0; i < x0.size(); ++i) x0[i] = std::clamp(x0[i], lo[i], hi[i]);
+      for (std::size_t i = 0; i < x0.size(); ++i) {
+        const simulate::Value* v = from.find(in->names[i]);
+        if (!v || !v->is_number()) throw std::runtime_error(start + ": no " + in->names[i]);
+        x0[i] = std::clamp(v->number, lo[i], hi[i]);
+      }
     }
     const double h0 = -MaxJumpHeight{in}.fitness(x0)[0];
     std::printf("%s model, %s activations: jump height %.4f m\n", which.c_str(),
-                start.empty() ? "Appendix 5" : start.c_str(), h0);
+                start.empty() ? "the scenario's" : start.c_str(), h0);
     fs::create_directories(out);
     const fs::path checkpoint = out / "activations_optimised.toml";
     auto header = [&](unsigned gen, double h) {
@@ -194,7 +203,7 @@ int main(int argc, char** argv) {
           xbest = p.champion_x();
         }
       }
-      write_activations(checkpoint, in->setup, xbest, header(g, best));
+      write_activations(checkpoint, *in, xbest, header(g, best));
       const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       std::printf("generation %3u: best jump height %.4f m (%.0f s, %u simulations; checkpoint %s)\n", g, best, s,
                   g * pop_size * islands, checkpoint.string().c_str());
@@ -202,11 +211,9 @@ int main(int argc, char** argv) {
     }
 
     // the best: its simulation
-    simulate::DropJumpSetup s = in->setup;
-    set_profiles(s, xbest);
-    const auto r = simulate::simulate_drop_jump(in->model, s, in->touchdown, in->options);
-    std::ofstream(out / "summary.json") << simulate::summary_json(r);
-    simulate::write_csv(r, (out / "timeseries.csv").string());
+    const auto r = run(*in, xbest);
+    simulate::write_summary(r, (out / "summary.json").string());
+    simulate::write_timeseries(r, (out / "timeseries.csv").string());
     std::printf("best: take-off %s at %.4f s, jump height %.4f m, take-off CoM vy %.3f m/s\n", r.taken_off ? "yes" : "NO",
                 r.contact_time_s, r.jump_height_m, r.takeoff_com_vy);
     return 0;

@@ -10,5 +10,6 @@ void add_simulate_command(CLI::App& app);
 void add_eval_command(CLI::App& app);
 void add_import_command(CLI::App& app);
 void add_compare_command(CLI::App& app);
+void add_run_command(CLI::App& app);
 
 }  // namespace kanegen::cli

@@ -8,6 +8,7 @@
 #include "commands.h"
 #include "kanegen/gen/spec.h"
 #include "kanegen/gen/version.h"
+#include "kanegen/simulate/scenario_file.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"kanegen " KANEGEN_VERSION ": Kane's equations of motion from declarative model files"};
@@ -15,6 +16,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", KANEGEN_VERSION);
   kanegen::cli::add_generate_command(app);
   kanegen::cli::add_simulate_command(app);
+  kanegen::cli::add_run_command(app);
   kanegen::cli::add_eval_command(app);
   kanegen::cli::add_import_command(app);
   kanegen::cli::add_compare_command(app);
@@ -23,6 +25,9 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
+  } catch (const kanegen::simulate::ScenarioError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 1;
   } catch (const kanegen::gen::ModelError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return 1;

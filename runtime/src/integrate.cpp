@@ -1,7 +1,6 @@
 #include "kanegen/integrate.h"
 
 #include <cmath>
-#include <cstdlib>
 #include <string>
 #include <exception>
 #include <stdexcept>
@@ -10,6 +9,7 @@
 
 #include "kanegen/cvode_session.h"
 #include "kanegen/dynamics.h"
+#include "kanegen/event_loop.h"
 
 namespace kanegen {
 namespace {
@@ -70,29 +70,33 @@ IntegrationStats integrate(const Model& model, const std::vector<double>& q0, co
   s.start(opt.method == IntegratorOptions::Method::bdf ? CV_BDF : CV_ADAMS, rhs, &ctx, t0, opt.rtol, opt.atol,
           opt.max_steps, opt.max_step, nq == nu ? nq : 0);
 
+  // the event loop without events: samples at the output times (interpolated, no stop times)
+  struct Sampler : EventHandler {
+    const SampleFunction* sample;
+    RhsContext* ctx;
+    const double* y;
+    int nq;
+    bool on_output(double t) override { return *sample && !(*sample)(t, y, y + nq); }
+    void on_failure(double) override {
+      if (ctx->error) std::rethrow_exception(ctx->error);
+    }
+  } sampler;
+  sampler.sample = &sample;
+  sampler.ctx = &ctx;
+  sampler.y = y;
+  sampler.nq = nq;
   IntegrationStats stats;
   stats.t_final = t0;
-  bool go = (!sample || sample(t0, y, y + nq)) && t_end > t0;
-  // output times as t0 + k*dt_out, so that they do not drift
-  for (long k = 1; go; ++k) {
-    double tout = std::min(t0 + k * dt_out, t_end);
-    double t = t0;
-    int flag = CVode(s.mem(), tout, s.vector(), &t, CV_NORMAL);
-    if (flag < 0) {
-      if (ctx.error) std::rethrow_exception(ctx.error);
-      char* name = CVodeGetReturnFlagName(flag);  // allocated by SUNDIALS
-      std::string text = name ? name : "?";
-      std::free(name);
-      throw std::runtime_error(fmt::format("CVODE failed at t = {:.9g} (flag {}: {})", t, flag, text));
-    }
-    stats.t_final = t;
-    if (sample) go = sample(t, y, y + nq);
-    if (tout >= t_end) break;
-  }
-  CVodeGetNumSteps(s.mem(), &stats.steps);
+  if (sample && !sample(t0, y, y + nq)) return stats;
+  EventLoopOptions lo;
+  lo.t0 = t0;
+  lo.t_end = t_end;
+  lo.dt_out = dt_out;
+  const EventLoopStats ls = run_event_loop(s, 0, lo, sampler);
+  stats.t_final = ls.t_final;
+  stats.steps = ls.steps;
   CVodeGetNumRhsEvals(s.mem(), &stats.rhs_evaluations);
-  CVodeGetNumLinRhsEvals(s.mem(), &stats.jacobian_rhs_evaluations);
-  stats.jacobian_rhs_evaluations += s.jacobian_rhs_evaluations();  // the second-order solver's own
+  stats.jacobian_rhs_evaluations = ls.lin_rhs_evaluations + s.jacobian_rhs_evaluations();  // with the second-order solver's own
   return stats;
 }
 

@@ -1,3 +1,4 @@
 add_subdirectory(signal)
 add_subdirectory(biomech)
 add_subdirectory(simulate)
+add_subdirectory(data)

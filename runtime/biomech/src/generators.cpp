@@ -1,21 +1,9 @@
-// kanegen biomech: the fifteen drop-jump torque generators (thesis §7.5.1, Table 5.5)
+// kanegen biomech: torque generators on joint coordinates (thesis §5.4.7, Table 5.5)
 #include "kanegen/biomech/generators.h"
 
 #include <stdexcept>
 
 namespace kanegen::biomech {
-
-const char* joint_name(Joint j) noexcept {
-  switch (j) {
-    case Joint::mtp: return "mtp";
-    case Joint::ankle: return "ankle";
-    case Joint::knee: return "knee";
-    case Joint::hip: return "hip";
-    case Joint::shoulder: return "shoulder";
-    case Joint::elbow: return "elbow";
-  }
-  return "?";
-}
 
 std::size_t GeneratorSet::index(const std::string& name) const {
   for (std::size_t i = 0; i < generators.size(); ++i)
@@ -28,12 +16,12 @@ void generator_kinematics(const GeneratorSet& set, const double* q, const double
   for (std::size_t i = 0; i < set.generators.size(); ++i) {
     const TorqueGenerator& g = set.generators[i];
     // primary Table 5.5 angle: theta = offset + gain q, omega = -gain u (positive concentric)
-    const int jp = static_cast<int>(g.primary.joint);
+    const int jp = g.primary.joint;
     double th = g.primary.offset + g.primary.gain * q[jp];
     double om = -g.primary.gain * u[jp];
     // biarticular: theta_B = theta_P + r theta_S, omega_B = omega_P + r omega_S (§6.5.2)
     if (g.kind == GeneratorKind::biarticular_lewis2011) {
-      const int js = static_cast<int>(g.secondary.joint);
+      const int js = g.secondary.joint;
       th += g.r * (g.secondary.offset + g.secondary.gain * q[js]);
       om += g.r * (-g.secondary.gain * u[js]);
     }
@@ -55,15 +43,11 @@ void add_joint_torques(const GeneratorSet& set, const double* torque, double* ta
   for (std::size_t i = 0; i < set.generators.size(); ++i) {
     const TorqueGenerator& g = set.generators[i];
     // tau = -gain f T at the primary joint (so that tau u = f T omega), f = both limbs
-    tau[static_cast<int>(g.primary.joint)] -= g.primary.gain * f * torque[i];
+    tau[g.primary.joint] -= g.primary.gain * f * torque[i];
     // the biarticular muscle's torque at its secondary joint is r T (same force, moment arm r d_P)
     if (g.kind == GeneratorKind::biarticular_lewis2011 && g.secondary_torque)
-      tau[static_cast<int>(g.secondary.joint)] -= g.secondary.gain * g.r * f * torque[i];
+      tau[g.secondary.joint] -= g.secondary.gain * g.r * f * torque[i];
   }
-}
-
-namespace {
-constexpr std::size_t kMaxGenerators = 64;
 }
 
 void net_joint_torques_direct(const GeneratorSet& set, const double* act, const double* q, const double* u,

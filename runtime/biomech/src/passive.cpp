@@ -34,26 +34,16 @@ double passive_mtp_allen2010(double theta_rad) noexcept {
   return 0.000025 * std::exp(11.5 * (theta_rad - kPi));
 }
 
-void PassiveTorqueRienerEdrich1999::add_joint_torques(const double* q, double* tau) const noexcept {
-  // anatomical angles (deg) from the model's joint coordinates (docs/biomech.md)
-  const double ankle_pf = (kPi + q[1] - ankle_neutral_rad) * kDeg;  // anterior ankle angle minus neutral
-  const double knee_flex = q[2] * kDeg;                             // thigh about shank, anticlockwise
-  const double hip_flex = -q[3] * kDeg;                             // lower trunk about thigh, clockwise
-  // Riener & Edrich moments -> generalised torques: plantar flexion and knee flexion increase q,
-  // hip flexion decreases it; one leg's moments times bilateral_factor
-  const double f = bilateral_factor;
-  tau[1] += f * passive_ankle_riener_edrich1999(ankle_pf, knee_flex);
-  tau[2] += f * passive_knee_riener_edrich1999(ankle_pf, knee_flex, hip_flex);
-  tau[3] -= f * passive_hip_riener_edrich1999(knee_flex, hip_flex);
-  // MTP: angle from the sole line (pi = forefoot in line with the sole); inferior pi - d, superior
-  // pi + d with d = q0 - mtp_flat; the torque decreases the angle it reads
-  if (include_mtp) {
-    const double d = q[0] - mtp_flat_rad;
-    if (mtp_side == MtpPassiveSide::inferior)
-      tau[0] += f * passive_mtp_allen2010(kPi - d);
-    else
-      tau[0] -= f * passive_mtp_allen2010(kPi + d);
-  }
+void passive_moments_riener_edrich1999(double ankle_pf_rad, double knee_flex_rad, double hip_flex_rad,
+                                       double* moment) noexcept {
+  const double a = ankle_pf_rad * kDeg, k = knee_flex_rad * kDeg, h = hip_flex_rad * kDeg;
+  moment[0] = passive_ankle_riener_edrich1999(a, k);
+  moment[1] = passive_knee_riener_edrich1999(a, k, h);
+  moment[2] = passive_hip_riener_edrich1999(k, h);
+}
+
+double passive_mtp_moment_allen2010(double d, MtpPassiveSide side) noexcept {
+  return side == MtpPassiveSide::inferior ? passive_mtp_allen2010(kPi - d) : -passive_mtp_allen2010(kPi + d);
 }
 
 }  // namespace kanegen::biomech

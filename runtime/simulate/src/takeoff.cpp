@@ -1,9 +1,11 @@
-#include "kanegen/simulate/drop_jump.h"
+#include "kanegen/simulate/takeoff.h"
+
+#include <algorithm>
 
 namespace kanegen::simulate {
 
-void TakeoffTracker::start(double t0, const std::array<bool, 3>& c) {
-  airborne_ = !(c[0] || c[1] || c[2]);
+void TakeoffTracker::start(double t0, bool in_contact) {
+  airborne_ = !in_contact;
   taken_off_ = false;
   flight_before_ = 0;
   flights_ = 0;
@@ -16,9 +18,9 @@ void TakeoffTracker::start(double t0, const std::array<bool, 3>& c) {
   }
 }
 
-bool TakeoffTracker::update(double t, const std::array<bool, 3>& c) {
+bool TakeoffTracker::update(double t, bool in_contact) {
   if (taken_off_) return true;
-  const bool air = !(c[0] || c[1] || c[2]);
+  const bool air = !in_contact;
   if (air && t >= t_min_) {
     // take-off; a flight that began before t_min counts as flight before t_min up to t_min
     if (airborne_) flight_before_ += std::max(0.0, t_min_ - flight_start_);

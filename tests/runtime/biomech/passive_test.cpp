@@ -1,6 +1,7 @@
 // passive torques (eqs 5.35-5.38 as published by Riener & Edrich 1999; Allen 2010)
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 #include "kanegen/biomech/passive.h"
@@ -10,15 +11,12 @@ using namespace kanegen::biomech;
 namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kRad = kPi / 180.0;
-// the model's joint coordinates (rad) for anatomical angles in degrees (docs/biomech.md):
-// ankle plantar flexion from neutral, knee flexion, hip flexion
-void pose(double pf_deg, double knee_deg, double hip_deg, double* q) {
-  const PassiveTorqueRienerEdrich1999 p;
-  q[0] = -0.888189;                                     // MTP: standing, sole flat
-  q[1] = p.ankle_neutral_rad - kPi + pf_deg * kRad;     // a = pi + q
-  q[2] = knee_deg * kRad;
-  q[3] = -hip_deg * kRad;
-  q[4] = q[5] = 0;
+// moments (ankle, knee, hip) at anatomical angles in degrees: ankle plantar flexion, knee flexion,
+// hip flexion
+std::array<double, 3> moments(double pf_deg, double knee_deg, double hip_deg) {
+  std::array<double, 3> m{};
+  passive_moments_riener_edrich1999(pf_deg * kRad, knee_deg * kRad, hip_deg * kRad, m.data());
+  return m;
 }
 }  // namespace
 
@@ -39,65 +37,38 @@ TEST(PassiveRienerEdrich1999, PublishedCoefficients) {
 }
 
 TEST(PassiveRienerEdrich1999, ResistsHyperextension) {
-  double q[6], tau[6];
-  const PassiveTorqueRienerEdrich1999 p;
-  // knee hyperextended by 10 deg: a flexing torque (q_knee increases with flexion) of tens of N m
-  pose(0, -10, 0, q);
-  std::fill(tau, tau + 6, 0.0);
-  p.add_joint_torques(q, tau);
-  EXPECT_GT(tau[2], 30.0);
-  // hip hyperextended by 30 deg: a flexing torque (hip flexion decreases q_hip)
-  pose(0, 20, -30, q);
-  std::fill(tau, tau + 6, 0.0);
-  p.add_joint_torques(q, tau);
-  EXPECT_LT(tau[3], -30.0);
-  // ankle dorsiflexed 30 deg with a straight knee: plantar-flexing torque (q_ankle increases)
-  pose(-30, 0, 0, q);
-  std::fill(tau, tau + 6, 0.0);
-  p.add_joint_torques(q, tau);
-  EXPECT_GT(tau[1], 30.0);
-  // ankle plantar flexed 60 deg: dorsiflexing torque
-  pose(60, 30, 20, q);
-  std::fill(tau, tau + 6, 0.0);
-  p.add_joint_torques(q, tau);
-  EXPECT_LT(tau[1], -20.0);
-  // MTP: toes dorsiflexed 80 deg from the sole line (heel raised): the torque increases q_mtp, by hand
-  // eq 5.38 with theta - pi = 80 deg: 0.000025 exp(11.5 * 1.396) = 230 N m; at 30 deg it is ~0
-  q[0] = -0.888189 - 80 * kRad;
-  std::fill(tau, tau + 6, 0.0);
-  p.add_joint_torques(q, tau);
-  EXPECT_NEAR(tau[0], 0.000025 * std::exp(11.5 * 80 * kRad), 1e-9);
-  EXPECT_GT(tau[0], 200.0);
-  q[0] = -0.888189 - 30 * kRad;
-  std::fill(tau, tau + 6, 0.0);
-  p.add_joint_torques(q, tau);
-  EXPECT_GT(tau[0], 0.0);
-  EXPECT_NEAR(tau[0], 0.000025 * std::exp(11.5 * 30 * kRad), 1e-12);  // 0.010 N m
-  // shoulder and elbow get nothing
-  EXPECT_EQ(tau[4], 0.0);
-  EXPECT_EQ(tau[5], 0.0);
+  // knee hyperextended by 10 deg: a flexing moment of tens of N m
+  EXPECT_GT(moments(0, -10, 0)[1], 30.0);
+  // hip hyperextended by 30 deg: a flexing moment
+  EXPECT_GT(moments(0, 20, -30)[2], 30.0);
+  // ankle dorsiflexed 30 deg with a straight knee: a plantar-flexing moment
+  EXPECT_GT(moments(-30, 0, 0)[0], 30.0);
+  // ankle plantar flexed 60 deg: a dorsiflexing moment
+  EXPECT_LT(moments(60, 30, 20)[0], -20.0);
+}
+
+TEST(PassiveAllen2010, MtpResistsHeelRaise) {
+  // toes dorsiflexed 80 deg from the sole line (heel raised, d = -80 deg): the inferior angle is
+  // pi + 80 deg and eq 5.38 gives 0.000025 exp(11.5 * 1.396) = 230 N m on d, by hand; at 30 deg ~0
+  EXPECT_NEAR(passive_mtp_moment_allen2010(-80 * kRad, MtpPassiveSide::inferior), 0.000025 * std::exp(11.5 * 80 * kRad), 1e-9);
+  EXPECT_GT(passive_mtp_moment_allen2010(-80 * kRad, MtpPassiveSide::inferior), 200.0);
+  EXPECT_NEAR(passive_mtp_moment_allen2010(-30 * kRad, MtpPassiveSide::inferior), 0.000025 * std::exp(11.5 * 30 * kRad), 1e-12);
+  // the superior side resists the other way: toe curl (d > 0) gets a negative moment
+  EXPECT_NEAR(passive_mtp_moment_allen2010(80 * kRad, MtpPassiveSide::superior), -0.000025 * std::exp(11.5 * 80 * kRad), 1e-9);
 }
 
 TEST(PassiveRienerEdrich1999, SmallInMidRange) {
-  double q[6], tau[6];
-  const PassiveTorqueRienerEdrich1999 p;
   // a mid-range landing posture: ankle 10 deg plantar flexed, knee 40, hip 40 deg flexed
-  pose(10, 40, 40, q);
-  std::fill(tau, tau + 6, 0.0);
-  p.add_joint_torques(q, tau);
-  EXPECT_LT(std::fabs(tau[1]), 5.0);   // ankle
-  EXPECT_LT(std::fabs(tau[2]), 5.0);   // knee
-  EXPECT_LT(std::fabs(tau[3]), 10.0);  // hip (Riener & Edrich's own offset is +8.07 N m)
-  EXPECT_LT(std::fabs(tau[0]), 1.0);   // MTP standing
+  const auto m = moments(10, 40, 40);
+  EXPECT_LT(std::fabs(m[0]), 5.0);   // ankle
+  EXPECT_LT(std::fabs(m[1]), 5.0);   // knee
+  EXPECT_LT(std::fabs(m[2]), 10.0);  // hip (Riener & Edrich's own offset is +8.07 N m)
+  EXPECT_LT(std::fabs(passive_mtp_moment_allen2010(0.0, MtpPassiveSide::inferior)), 1.0);  // MTP standing
 }
 
-TEST(PassiveRienerEdrich1999, BilateralFactorScalesEveryJoint) {
-  double q[6], one[6] = {}, two[6] = {};
-  PassiveTorqueRienerEdrich1999 p;
-  pose(-20, 5, -10, q);
-  q[0] = -0.888189 - 70 * kRad;
-  p.add_joint_torques(q, one);
-  p.bilateral_factor = 2.0;
-  p.add_joint_torques(q, two);
-  for (int j = 0; j < 4; ++j) EXPECT_NEAR(two[j], 2.0 * one[j], 1e-12 * (1 + std::fabs(one[j])));
+TEST(PassiveRienerEdrich1999, RadiansAreTheDegreeFormulas) {
+  const auto m = moments(-20, 5, -10);
+  EXPECT_DOUBLE_EQ(m[0], passive_ankle_riener_edrich1999(-20, 5));
+  EXPECT_DOUBLE_EQ(m[1], passive_knee_riener_edrich1999(-20, 5, -10));
+  EXPECT_DOUBLE_EQ(m[2], passive_hip_riener_edrich1999(5, -10));
 }

@@ -1,12 +1,12 @@
-# examples/thesis/optimise_jump: two CMA-ES generations on the pin model improve on (or keep) the
+# examples/thesis/optimise_jump: two CMA-ES generations on the pin scenario improve on (or keep) the
 # Appendix 5 jump height, leave a checkpoint, and a run started from the checkpoint begins at the
 # checkpoint's jump height (resume).
-execute_process(COMMAND "${EXE}" "${DATA}" "${OUT}" --model pin --generations 2 --islands 1 --seed 3
+execute_process(COMMAND "${EXE}" "${SCENARIO}" "${OUT}" --generations 2 --islands 1 --seed 3
   RESULT_VARIABLE rc OUTPUT_VARIABLE text ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "optimise_jump failed (${rc}): ${text}${err}")
 endif()
-string(REGEX MATCH "Appendix 5 activations: jump height (-?[0-9.]+) m" _ "${text}")
+string(REGEX MATCH "the scenario's activations: jump height (-?[0-9.]+) m" _ "${text}")
 set(h0 ${CMAKE_MATCH_1})
 string(REGEX MATCH "generation   2: best jump height (-?[0-9.]+) m" _ "${text}")
 set(h2 ${CMAKE_MATCH_1})
@@ -19,7 +19,7 @@ endif()
 if(NOT EXISTS "${OUT}/activations_optimised.toml")
   message(FATAL_ERROR "no checkpoint ${OUT}/activations_optimised.toml")
 endif()
-execute_process(COMMAND "${EXE}" "${DATA}" "${OUT}/resumed" --model pin --generations 0
+execute_process(COMMAND "${EXE}" "${SCENARIO}" "${OUT}/resumed" --generations 0
   --start "${OUT}/activations_optimised.toml" RESULT_VARIABLE rc OUTPUT_VARIABLE text2 ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "optimise_jump --start failed (${rc}): ${text2}${err}")

@@ -1,6 +1,6 @@
-# examples/thesis/run OUTDIR as a user runs it (issue 4 item 7): both models take off, the summaries
-# carry the issue's keys (the pin model without the joint deformations), with physical values, and
-# the sensitivity table has its ten rows.
+# examples/thesis/run OUTDIR as a user runs it (kanegen run on the thesis scenarios): both models take
+# off, the summaries carry their keys (the pin model without the joint deformations), with physical
+# values, and the sensitivity table has its ten rows.
 execute_process(COMMAND "${RUN}" "${OUT}" "${EXE}" RESULT_VARIABLE rc OUTPUT_VARIABLE text ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "examples/thesis/run failed (${rc}): ${text}${err}")

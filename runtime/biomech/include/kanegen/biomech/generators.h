@@ -1,10 +1,9 @@
-// kanegen biomech: the fifteen torque generators of the drop-jump model (thesis §7.5.1), wired to the
-// torque-generator angles of Table 5.5 and to the model's joint coordinates.
+// kanegen biomech: torque generators (thesis §5.4.7, §6.5) wired to joint coordinates through the
+// torque-generator angles of Table 5.5.
 //
-// Model joint coordinates (the listing's q22..q27, Table 5.2 pairs): the child segment's rotation
-// about the parent, anticlockwise about n3 (n1 anterior, n2 up), 0 when the two are aligned, rad:
-//   MTP (rear foot about forefoot), ankle (shank about rear foot), knee (thigh about shank),
-//   hip (lower trunk about thigh), shoulder (upper arm about upper trunk), elbow (forearm about upper arm).
+// Joints are indices into the caller's joint arrays q, u, tau (njoints): a joint coordinate in rad,
+// its rate in rad/s and the generalised torque conjugate to it in N m (the scenario's [[joint]]
+// table says which model coordinate each is; for the thesis model the listing's q22..q27).
 // Each generator component angle is theta = offset + gain * q[joint] (rad, gain = +-1), chosen so that
 // theta grows as the muscles lengthen (§5.4.7; docs/biomech.md gives the derivation and the resulting
 // anatomical angles), and omega = -gain * u[joint] (rad/s, positive concentric). A biarticular
@@ -23,13 +22,9 @@
 
 namespace kanegen::biomech {
 
-enum class Joint : int { mtp = 0, ankle, knee, hip, shoulder, elbow };
-constexpr int kJointCount = 6;
-const char* joint_name(Joint j) noexcept;
-
 // one Table 5.5 angle: theta = offset + gain * q[joint]
 struct GeneratorAngle {
-  Joint joint = Joint::mtp;
+  int joint = 0;      // index into the joint arrays
   double offset = 0;  // rad
   double gain = 1;    // +1 or -1
   std::string name;   // Table 5.5 name, e.g. "posterior ankle"
@@ -50,7 +45,7 @@ struct TorqueGenerator {
 };
 
 struct GeneratorSet {
-  std::vector<TorqueGenerator> generators;  // in the order of §7.5.1 (15); sized once at load
+  std::vector<TorqueGenerator> generators;  // sized once at load (at most kMaxGenerators)
   // joint torque = bilateral_factor x generator torque: the dynamometer measured one leg (one arm),
   // the model combines both (Table 6.13 masses summed), so the thesis data set it to 2. Generator
   // torques T, SEC states and the torque outputs stay one limb's (docs/biomech.md "Both legs").
@@ -58,7 +53,9 @@ struct GeneratorSet {
   std::size_t index(const std::string& name) const;  // throws std::out_of_range
 };
 
-// the component angle and velocity of every generator: q, u (6) joint angles (rad) and rates (rad/s);
+constexpr std::size_t kMaxGenerators = 64;  // the size of the torque functions' scratch arrays
+
+// the component angle and velocity of every generator: q, u (njoints) joint angles (rad) and rates (rad/s);
 // theta, omega (n = generators.size()). noexcept, no allocation.
 void generator_kinematics(const GeneratorSet& set, const double* q, const double* u, double* theta,
                           double* omega) noexcept;
@@ -68,17 +65,17 @@ double generator_max_torque(const TorqueGenerator& g, double theta, double omega
 // its torque-angle factor (1) at theta (1 for the MTP generators)
 double generator_torque_angle(const TorqueGenerator& g, double theta) noexcept;
 
-// generator torques T (n, N m, one limb) -> generalised joint torques tau (6, N m, both limbs:
+// generator torques T (n, N m, one limb) -> generalised joint torques tau (njoints, N m, both limbs:
 // times bilateral_factor), ACCUMULATED into tau
 void add_joint_torques(const GeneratorSet& set, const double* torque, double* tau) noexcept;
 
-// direct formulation (no SEC): T_i = act_i * T_max,i(theta_i, omega_i), accumulated into tau (6).
-// act (n), q, u (6); torque_out (n) may be null. noexcept, no allocation.
+// direct formulation (no SEC): T_i = act_i * T_max,i(theta_i, omega_i), accumulated into tau (njoints).
+// act (n), q, u (njoints); torque_out (n) may be null. noexcept, no allocation.
 void net_joint_torques_direct(const GeneratorSet& set, const double* act, const double* q, const double* u,
                               double* tau, double* torque_out) noexcept;
 
-// SEC formulation: theta_cc (n) state; T_i = K_i (theta_i - theta_cc_i) accumulated into tau (6);
-// theta_cc_rate (n) = -omega_cc. act (n), q, u (6); torque_out (n) may be null.
+// SEC formulation: theta_cc (n) state; T_i = K_i (theta_i - theta_cc_i) accumulated into tau (njoints);
+// theta_cc_rate (n) = -omega_cc. act (n), q, u (njoints); torque_out (n) may be null.
 void net_joint_torques_sec(const GeneratorSet& set, const double* act, const double* q, const double* u,
                            const double* theta_cc, double* tau, double* theta_cc_rate,
                            double* torque_out) noexcept;

@@ -1,4 +1,5 @@
-// kanegen biomech: passive joint torques at the MTP, ankle, knee and hip (thesis §5.4.9, eqs 5.35-5.38).
+// kanegen biomech: passive joint moments at the MTP, ankle, knee and hip (thesis §5.4.9, eqs 5.35-5.38),
+// on anatomical angles; the scenario's joint conventions map them to model coordinates.
 #pragma once
 
 namespace kanegen::biomech {
@@ -18,27 +19,19 @@ double passive_mtp_allen2010(double theta_rad) noexcept;
 
 // which MTP angle eq 5.38 reads: the inferior one resists dorsiflexion of the toes (heel raise); the
 // superior one resists toe curl. Both are measured from the SOLE line (MTP->heel), so that theta = pi
-// with the forefoot in line with the sole (standing flat), as Table 5.2's "0 = aligned" (docs/biomech.md).
+// with the forefoot in line with the sole (standing flat) (docs/biomech.md).
 enum class MtpPassiveSide { inferior, superior };
 
-// passive torques on the model's joints. q and the returned torques use the model's joint coordinates
-// (q22..q27 of the listing: child about parent, anticlockwise, 0 = aligned, rad); tau is the
-// generalised torque conjugate to each (N m), ADDED into tau.
-struct PassiveTorqueRienerEdrich1999 {
-  // anterior ankle angle (between the shank and the ankle->MTP line, rad) at Riener & Edrich's 0 deg:
-  // pi/2 + thetarfoot for a sole perpendicular to the shank (listing thetarfoot = 0.888189)
-  double ankle_neutral_rad = 1.5707963267948966 + 0.888189;
-  MtpPassiveSide mtp_side = MtpPassiveSide::inferior;
-  // MTP coordinate q22 (rad) with the forefoot in line with the sole (MTP->heel): -thetarfoot, because
-  // q22 measures the rear foot's MTP->ankle line, thetarfoot above the sole. Eq 5.38 reads
-  // theta = pi -+ (q22 - mtp_flat_rad) (inferior / superior).
-  double mtp_flat_rad = -0.888189;
-  bool include_mtp = true;
-  // the model combines the left and right limbs (Table 6.13 masses summed): Riener & Edrich's moments are
-  // one leg's, so they are multiplied by this (2 for the thesis model; docs/biomech.md "Both legs")
-  double bilateral_factor = 1.0;
-  // q (6): MTP, ankle, knee, hip, shoulder, elbow angles (rad); tau (6) (N m), accumulated
-  void add_joint_torques(const double* q, double* tau) const noexcept;
-};
+// Riener & Edrich's three moments (N m, one leg; ankle, knee, hip, each positive in the direction
+// of its angle) at anatomical angles in RADIANS: ankle plantar flexion (0 = sole perpendicular to
+// the shank), knee flexion (0 = straight), hip flexion. moment (3). noexcept.
+void passive_moments_riener_edrich1999(double ankle_pf_rad, double knee_flex_rad, double hip_flex_rad,
+                                       double* moment) noexcept;
+
+// eq 5.38 on the MTP angle d (rad) from the sole line (MTP->heel): 0 with the forefoot in line
+// with the sole, negative when the heel rises (toes dorsiflexed). The inferior side reads
+// theta = pi - d, the superior pi + d; returns the moment on d (N m): positive (inferior) or
+// negative (superior), against the side's extension.
+double passive_mtp_moment_allen2010(double d_rad, MtpPassiveSide side) noexcept;
 
 }  // namespace kanegen::biomech

@@ -1,5 +1,5 @@
-// the drop-jump simulation driver: right-hand side, CVODE with contact events, take-off, outputs.
-#include "kanegen/simulate/drop_jump.h"
+// the reference drop-jump driver: right-hand side, CVODE with contact events, take-off, outputs.
+#include "legacy_drop_jump.h"
 
 #include <algorithm>
 #include <chrono>
@@ -13,7 +13,7 @@
 #include "kanegen/csv.h"
 #include "kanegen/cvode_session.h"
 
-namespace kanegen::simulate {
+namespace kanegen::legacy {
 namespace {
 
 constexpr const char* kJointQ[6] = {"q22", "q23", "q24", "q25", "q26", "q27"};
@@ -288,7 +288,7 @@ DropJumpResult simulate_drop_jump(const Model& model, const DropJumpSetup& setup
     if (contact[i]) rhs.anchors()[i] = {true, ps[i].y};
   }
   TakeoffTracker tracker(opt.takeoff_min_time);
-  tracker.start(0.0, contact);
+  tracker.start(0.0, contact[0] || contact[1] || contact[2]);
   res.first_touchdown_s = (contact[0] || contact[1] || contact[2]) ? 0.0 : std::numeric_limits<double>::quiet_NaN();
 
   std::vector<double> ydot(n), row(rec.names.size());
@@ -431,7 +431,7 @@ DropJumpResult simulate_drop_jump(const Model& model, const DropJumpSetup& setup
         if (found[i] != 0) set_contact(i, found[i] < 0, t);
       }
       observe(t, false);
-      if (tracker.update(t, contact) && opt.stop_at_takeoff) {
+      if (tracker.update(t, contact[0] || contact[1] || contact[2]) && opt.stop_at_takeoff) {
         takeoff(t);
         observe(t, true);
         done = true;
@@ -449,7 +449,7 @@ DropJumpResult simulate_drop_jump(const Model& model, const DropJumpSetup& setup
       else if (ps[i].z > 1e-9 && contact[i]) set_contact(i, false, t);
     }
     observe(t, true);
-    if (tracker.update(t, contact) && opt.stop_at_takeoff) {
+    if (tracker.update(t, contact[0] || contact[1] || contact[2]) && opt.stop_at_takeoff) {
       takeoff(t);
       break;
     }
@@ -465,72 +465,61 @@ DropJumpResult simulate_drop_jump(const Model& model, const DropJumpSetup& setup
   return res;
 }
 
-void write_csv(const DropJumpResult& r, const std::string& path) {
-  CsvWriter w(path, r.columns);
-  for (const auto& row : r.rows) w.row(row);
-  w.close();
+void PassiveTorqueRienerEdrich1999::add_joint_torques(const double* q, double* tau) const noexcept {
+  constexpr double kPi = 3.14159265358979323846;
+  // anatomical angles from the model's joint coordinates (docs/biomech.md)
+  double m[3];
+  const double pf = std::isfinite(ankle_offset_rad) ? q[1] + ankle_offset_rad : kPi + q[1] - ankle_neutral_rad;
+  biomech::passive_moments_riener_edrich1999(pf, q[2], -q[3], m);
+  const double f = bilateral_factor;
+  tau[1] += f * m[0];
+  tau[2] += f * m[1];
+  tau[3] -= f * m[2];
+  if (include_mtp) tau[0] += f * biomech::passive_mtp_moment_allen2010(q[0] - mtp_flat_rad, mtp_side);
 }
 
-std::string summary_json(const DropJumpResult& r) {
-  auto num = [](double x) { return std::isfinite(x) ? fmt::format("{:.6g}", x) : std::string("null"); };
-  auto three = [&](const std::array<double, 3>& v) {
-    return fmt::format("{{\"toe\": {}, \"mtp\": {}, \"heel\": {}}}", num(v[0]), num(v[1]), num(v[2]));
-  };
-  std::string s = "{\n";
-  s += fmt::format("  \"contact_time_s\": {},\n", r.taken_off ? num(r.contact_time_s) : "null");
-  s += fmt::format("  \"jump_height_m\": {},\n", r.taken_off ? num(r.jump_height_m) : "null");
-  s += fmt::format("  \"peak_grf_vertical_N\": {},\n", num(r.peak_grf_vertical_N));
-  s += fmt::format("  \"time_of_peak_grf_s\": {},\n", num(r.time_of_peak_grf_s));
-  s += fmt::format("  \"max_compression_m\": {},\n", three(r.max_compression_m));
-  s += fmt::format("  \"max_horizontal_slip_m\": {},\n", three(r.max_horizontal_slip_m));
-  const auto& d = r.max_deformation_m;
-  s += "  \"max_deformation_m\": {";
-  if (r.has_compliant_joints)
-    s += fmt::format("\"ankle\": {}, \"knee\": {}, \"hip\": {}, \"mid_trunk\": {}, \"shoulder\": {}, ", num(d[0]),
-                     num(d[1]), num(d[2]), num(d[3]), num(d[4]));
-  s += fmt::format("\"shank_wobble\": {}, \"thigh_wobble\": {}, \"trunk_wobble\": {}}},\n", num(d[5]), num(d[6]),
-                   num(d[7]));
-  const auto& a = r.peak_acceleration_pct_of_mtp;
-  s += fmt::format(
-      "  \"peak_acceleration_pct_of_mtp\": {{\"distal_shank\": {}, \"proximal_shank\": {}, \"distal_thigh\": {}, "
-      "\"l5\": {}, \"c7\": {}}},\n",
-      num(a[0]), num(a[1]), num(a[2]), num(a[3]), num(a[4]));
-  s += fmt::format("  \"rhs_evaluations\": {},\n", r.rhs_evaluations);
-  s += fmt::format("  \"wall_time_s\": {}\n}}\n", num(r.wall_time_s));
-  return s;
-}
-
-DropJumpSetup load_thesis_setup(const std::string& data_dir, const Model& model) {
-  const std::string d = data_dir + "/";
+DropJumpSetup setup_of(const simulate::Simulation& sim, bool scenario_arithmetic) {
+  const char* joints[6] = {"mtp", "ankle", "knee", "hip", "shoulder", "elbow"};
+  const char* points[3] = {"toe", "mtp", "heel"};
+  if (sim.joints.size() != 6 || sim.contacts.size() != 3) throw std::invalid_argument("setup_of: not a drop-jump scenario");
+  for (int j = 0; j < 6; ++j)
+    if (sim.joints[j].name != joints[j]) throw std::invalid_argument("setup_of: joint order");
+  for (int i = 0; i < 3; ++i)
+    if (sim.contacts[i].name != points[i]) throw std::invalid_argument("setup_of: contact order");
   DropJumpSetup s;
-  s.generators = biomech::load_torque_generators(d + "torque_generators.toml");
-  s.activations = biomech::load_activations(d + "activation_appendix5.toml", s.generators);
-  s.contact = biomech::load_ground_contact(d + "ground_contact.toml");
-  // Riener & Edrich's moments are one leg's, like the generators' (docs/biomech.md "Both legs")
-  s.passive.bilateral_factor = s.generators.bilateral_factor;
-  s.p = model.default_parameters();
-  set_table_7_10(model, s.p);
-  // the passive moments' angle zeros from the model's rear-foot angle (the MTP->ankle line above the sole)
-  const int it = model.parameter_index("thetarfoot");
-  if (it >= 0) {
-    s.passive.ankle_neutral_rad = 1.5707963267948966 + s.p[it];
-    s.passive.mtp_flat_rad = -s.p[it];
-  }
+  s.generators = sim.actuators.generators;
+  for (const auto& a : sim.actuators.activations) s.activations.profiles.push_back(a.quintic);
+  s.contact.toe_mtp = sim.contacts[kToe].vertical;
+  s.contact.heel = sim.contacts[kHeel].vertical;
+  s.contact.horizontal = sim.contacts[kToe].horizontal;
+  s.contact.options = sim.ground.options;
+  s.contact.reanchor_each_touch = sim.ground.reanchor_each_touch;
+  s.p = sim.p;
+  const double thetarfoot = sim.p.at(sim.model->parameter_index("thetarfoot"));
+  s.passive.ankle_neutral_rad = 1.5707963267948966 + thetarfoot;
+  s.passive.mtp_flat_rad = -thetarfoot;
+  s.passive.bilateral_factor = sim.actuators.generators.bilateral_factor;
+  s.passive.include_mtp = sim.passive.size() == 2;
+  if (scenario_arithmetic) s.passive.ankle_offset_rad = sim.joints[1].offset;
   return s;
 }
 
-void set_table_7_10(const Model& m, std::vector<double>& p) {
-  static const std::pair<const char*, double> values[] = {
-      {"ks6", 1.6e7}, {"kd6", 3505},  {"ks7", 6.7e5},   {"kd7", 5881},  {"ks8", 1.3e6},  {"kd8", 5214},
-      {"ks9", 5.6e8}, {"kd9", 1.0e4}, {"ks11", 2.6e10}, {"kd11", 2001}, {"ks13", 6.5e9}, {"kd13", 3239},
-      {"ks15", 4.9e7}, {"kd15", 3622}, {"ks16", 9.1e8}, {"kd16", 5093},
-      // ground (unused by the equations; the runtime reads ground_contact.toml) kept consistent
-      {"ksy1", 19}, {"ksy2", 3623}, {"kdy1", 1.1e5}, {"ks1", 2.9e4}, {"ks17", 1.7e5}, {"kd1", 3.8e6},
-      {"ks2", 1.0e5}, {"ks3", 9.4e5}, {"kd2", 3.4e5}};
-  for (const auto& [n, v] : values) {
-    const int i = m.parameter_index(n);
-    if (i >= 0) p[i] = v;
-  }
+DropJumpOptions options_of(const simulate::Simulation& sim) {
+  DropJumpOptions o;
+  o.torques = sim.actuators.enabled;
+  o.sec = sim.actuators.sec;
+  o.passive = !sim.passive.empty();
+  o.contact = sim.ground.enabled;
+  o.rtol = sim.integrator.rtol;
+  o.atol = sim.integrator.atol;
+  o.max_step = sim.integrator.max_step;
+  o.max_restarts = sim.integrator.max_restarts;
+  o.second_order_solver = sim.integrator.second_order_solver;
+  o.dt_out = sim.dt_out;
+  o.t_end = sim.events.t_end;
+  o.takeoff_min_time = sim.events.takeoff_min_time;
+  o.stop_at_takeoff = sim.events.stop_at_takeoff;
+  return o;
 }
 
-}  // namespace kanegen::simulate
+}  // namespace kanegen::legacy

@@ -1,23 +1,26 @@
-// the fifteen generators wired to the model's joints (§7.5.1, Table 5.5), from the data file
+// the fifteen torque generators of the thesis scenario wired to its joints (§7.5.1, Table 5.5): as
+// the scenario files resolve them (models/drop_jump/data/torque_generators.toml, joints.toml)
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
-#include "kanegen/biomech/data.h"
+#include "thesis_scenario.h"
 
 using namespace kanegen::biomech;
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;
-const std::string kDir = KANEGEN_DROP_JUMP_DATA;
+
+// the thesis generator set; joints in the scenario's order mtp, ankle, knee, hip, shoulder, elbow
+GeneratorSet thesis_generators() { return kanegen::simulate::testing::compliant()->sim.actuators.generators; }
 // standing upright: sole flat (MTP-ankle line at thetarfoot = 0.888189 above the sole), shank, thigh
 // and trunk vertical, arms hanging straight (docs/biomech.md)
 const double kStand[6] = {-0.888189, 0.888189 - kPi / 2, 0.0, 0.0, 0.0, 0.0};
 }  // namespace
 
-TEST(Generators, FifteenInThesisOrder) {
-  const GeneratorSet set = load_torque_generators(kDir + "/torque_generators.toml");
+TEST(Generators, FifteenInThesisOrderOnTheirJoints) {
+  const GeneratorSet set = thesis_generators();
   const char* names[] = {"mtp_flexion", "mtp_extension", "ankle_dorsiflexion", "ankle_plantar_flexion_monoarticular",
                          "ankle_plantar_flexion_biarticular", "knee_flexion_monoarticular", "knee_flexion_biarticular",
                          "knee_extension_monoarticular", "knee_extension_biarticular", "hip_flexion_monoarticular",
@@ -31,10 +34,31 @@ TEST(Generators, FifteenInThesisOrder) {
   EXPECT_DOUBLE_EQ(set.generators[set.index("mtp_extension")].f.tv.p.omega_c, 4.58);
   EXPECT_DOUBLE_EQ(set.generators[set.index("knee_flexion_biarticular")].r, 0.68);
   EXPECT_DOUBLE_EQ(set.generators[set.index("ankle_plantar_flexion_biarticular")].sec_stiffness, 408.0);
+  // joints by name through the scenario's [[joint]] table
+  EXPECT_EQ(set.generators[set.index("mtp_flexion")].primary.joint, 0);
+  EXPECT_EQ(set.generators[set.index("knee_flexion_biarticular")].secondary.joint, 3);
+  EXPECT_EQ(set.generators[set.index("elbow_extension")].primary.joint, 5);
+}
+
+// Appendix 5 as the scenario reads it
+TEST(Generators, AppendixFiveActivations) {
+  const auto sc = kanegen::simulate::testing::compliant();
+  const GeneratorSet& set = sc->sim.actuators.generators;
+  ASSERT_EQ(sc->sim.actuators.activations.size(), 15u);
+  // hip monoarticular extension: a0 0.424, a1 0.990, a2 0.629, ts1 -0.01, tr1 0.103, tp 0.280, tr2 0.277
+  const auto& h = sc->sim.actuators.activations[set.index("hip_extension_monoarticular")].quintic;
+  EXPECT_DOUBLE_EQ(h.a1, 0.990);
+  EXPECT_NEAR(h.ts2(), -0.01 + 0.103 + 0.280, 1e-15);
+  // the last row, elbow extension: 0.261 0.629 0.825 0.087 0.339 0.159 0.203
+  const auto& e = sc->sim.actuators.activations[set.index("elbow_extension")].quintic;
+  EXPECT_DOUBLE_EQ(e.a0, 0.261);
+  EXPECT_DOUBLE_EQ(e.a2, 0.825);
+  EXPECT_DOUBLE_EQ(e.tr1, 0.339);
+  EXPECT_NEAR(e.ts2(), 0.087 + 0.339 + 0.159, 1e-15);
 }
 
 TEST(Generators, AnglesAtStandingPosture) {
-  const GeneratorSet set = load_torque_generators(kDir + "/torque_generators.toml");
+  const GeneratorSet set = thesis_generators();
   double zero[6] = {0, 0, 0, 0, 0, 0}, th[15], om[15];
   generator_kinematics(set, kStand, zero, th, om);
   // anatomical angles standing: m = 129.1 deg, a = 90 deg (ankle angle from the sole line, Table 7.5),
@@ -63,7 +87,7 @@ TEST(Generators, AnglesAtStandingPosture) {
 }
 
 TEST(Generators, VelocitiesPositiveWhenConcentric) {
-  const GeneratorSet set = load_torque_generators(kDir + "/torque_generators.toml");
+  const GeneratorSet set = thesis_generators();
   double th[15], om[15];
   // knee extending (q_knee decreasing) and hip extending (q_hip increasing), nothing else moving
   const double u[6] = {0, 0, -2.0, 1.5, 0, 0};
@@ -81,7 +105,7 @@ TEST(Generators, VelocitiesPositiveWhenConcentric) {
 }
 
 TEST(Generators, TorquesBackToJointsConservePower) {
-  GeneratorSet set = load_torque_generators(kDir + "/torque_generators.toml");
+  GeneratorSet set = thesis_generators();
   EXPECT_DOUBLE_EQ(set.bilateral_factor, 1.0);  // the data's decision (docs/biomech.md "Both legs")
   set.bilateral_factor = 2.0;                   // a factor other than 1, so that it shows below
   // each generator alone: sign and secondary action
@@ -135,10 +159,10 @@ TEST(Generators, TorquesBackToJointsConservePower) {
 }
 
 TEST(Generators, SecFormulationStartsAtDirectTorque) {
-  const GeneratorSet set = load_torque_generators(kDir + "/torque_generators.toml");
-  const ActivationSet acts = load_activations(kDir + "/activation_appendix5.toml", set);
+  const GeneratorSet set = thesis_generators();
+  const auto sc = kanegen::simulate::testing::compliant();
   double act[15], tcc[15], rate[15], Td[15], Ts[15], tau_d[6] = {}, tau_s[6] = {};
-  activation_levels(acts.profiles, 0.0, act);
+  for (int i = 0; i < 15; ++i) act[i] = sc->sim.actuators.activations[i].level(0.0);
   const double q[6] = {-0.6, -0.35, 0.6, -0.7, 0.3, 0.4}, u[6] = {0.5, -4.0, 6.0, -3.0, 1.0, 0.5};
   sec_initial_theta_cc(set, act, q, u, tcc);
   net_joint_torques_direct(set, act, q, u, tau_d, Td);

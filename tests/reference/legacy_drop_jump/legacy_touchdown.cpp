@@ -1,13 +1,12 @@
-// touchdown initial conditions of the drop-jump simulation (thesis §7.4) and the standing reference.
+// the reference driver's touchdown initial conditions (thesis §7.4) and standing reference, for the
+// thesis model's names.
 #include <cmath>
 #include <stdexcept>
 
 #include <fmt/format.h>
-#include <toml++/toml.h>
+#include "legacy_drop_jump.h"
 
-#include "kanegen/simulate/drop_jump.h"
-
-namespace kanegen::simulate {
+namespace kanegen::legacy {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
@@ -42,45 +41,34 @@ double parameter(const Model& m, const std::vector<double>& p, const char* name)
   return p.at(i);
 }
 
-double number(const toml::table& t, const char* table, const char* key, double fallback, const std::string& file) {
-  const toml::node* n = t.at_path(std::string(table) + "." + key).node();
-  if (!n) return fallback;
-  if (auto v = n->value<double>()) return *v;
-  const auto& s = n->source().begin;
-  throw std::runtime_error(fmt::format("{}:{}:{}: {}.{} must be a number", file, s.line, s.column, table, key));
+double number(const simulate::ScenarioFile& f, const std::string& name) {
+  const simulate::Value* v = f.find(name);
+  if (!v || !v->is_number()) throw std::runtime_error("touchdown_of: no number " + name);
+  return v->number;
 }
 
 }  // namespace
 
-TouchdownPosture load_touchdown(const std::string& path) {
-  toml::table t;
-  try {
-    t = toml::parse_file(path);
-  } catch (const toml::parse_error& e) {
-    throw std::runtime_error(fmt::format("{}:{}:{}: {}", path, e.source().begin.line, e.source().begin.column,
-                                         e.description()));
-  }
-  if (t["format"].value_or(std::string()) != "kanegen.simulate.touchdown/1")
-    throw std::runtime_error(fmt::format("{}: format must be \"kanegen.simulate.touchdown/1\"", path));
+TouchdownPosture touchdown_of(const simulate::ScenarioFile& f, const simulate::Simulation& sim,
+                              bool scenario_arithmetic) {
   TouchdownPosture p;
-  p.source = path;
-  p.orientation = number(t, "whole_body", "orientation_rad", p.orientation, path);
-  p.orientation_rate = number(t, "whole_body", "orientation_rate_rad_s", p.orientation_rate, path);
-  p.com_vx = number(t, "whole_body", "com_vx_m_s", p.com_vx, path);
-  p.com_vy = number(t, "whole_body", "com_vy_m_s", p.com_vy, path);
-  p.hip_flexion_deg = number(t, "joint_angles_deg", "hip_flexion", p.hip_flexion_deg, path);
-  p.knee_flexion_deg = number(t, "joint_angles_deg", "knee_flexion", p.knee_flexion_deg, path);
-  p.ankle_plantar_flexion_deg = number(t, "joint_angles_deg", "ankle_plantar_flexion", p.ankle_plantar_flexion_deg, path);
-  p.shoulder_flexion_deg = number(t, "joint_angles_deg", "shoulder_flexion", p.shoulder_flexion_deg, path);
-  p.elbow_flexion_deg = number(t, "joint_angles_deg", "elbow_flexion", p.elbow_flexion_deg, path);
-  p.hip_flexion_rate_deg_s = number(t, "joint_rates_deg_s", "hip_flexion", 0, path);
-  p.knee_flexion_rate_deg_s = number(t, "joint_rates_deg_s", "knee_flexion", 0, path);
-  p.ankle_plantar_flexion_rate_deg_s = number(t, "joint_rates_deg_s", "ankle_plantar_flexion", 0, path);
-  p.shoulder_flexion_rate_deg_s = number(t, "joint_rates_deg_s", "shoulder_flexion", 0, path);
-  p.elbow_flexion_rate_deg_s = number(t, "joint_rates_deg_s", "elbow_flexion", 0, path);
-  p.mtp_rate_deg_s = number(t, "joint_rates_deg_s", "mtp", 0, path);
-  p.toe_clearance_m = number(t, "foot", "toe_clearance_m", p.toe_clearance_m, path);
-  if (!(p.toe_clearance_m >= 0)) throw std::runtime_error(fmt::format("{}: foot.toe_clearance_m must be >= 0", path));
+  if (scenario_arithmetic) p.ankle_offset_rad = sim.joints[1].offset;
+  p.orientation = number(f, "initial.coordinates.q3");
+  p.orientation_rate = number(f, "initial.speeds.u3");
+  p.com_vx = number(f, "initial.com_velocity.x");
+  p.com_vy = number(f, "initial.com_velocity.y");
+  p.hip_flexion_deg = number(f, "initial.joint_angles_deg.hip");
+  p.knee_flexion_deg = number(f, "initial.joint_angles_deg.knee");
+  p.ankle_plantar_flexion_deg = number(f, "initial.joint_angles_deg.ankle");
+  p.shoulder_flexion_deg = number(f, "initial.joint_angles_deg.shoulder");
+  p.elbow_flexion_deg = number(f, "initial.joint_angles_deg.elbow");
+  p.hip_flexion_rate_deg_s = number(f, "initial.joint_rates_deg_s.hip");
+  p.knee_flexion_rate_deg_s = number(f, "initial.joint_rates_deg_s.knee");
+  p.ankle_plantar_flexion_rate_deg_s = number(f, "initial.joint_rates_deg_s.ankle");
+  p.shoulder_flexion_rate_deg_s = number(f, "initial.joint_rates_deg_s.shoulder");
+  p.elbow_flexion_rate_deg_s = number(f, "initial.joint_rates_deg_s.elbow");
+  p.mtp_rate_deg_s = number(f, "initial.joint_rates_deg_s.mtp");
+  p.toe_clearance_m = number(f, "initial.clearance.toe.height_m");
   return p;
 }
 
@@ -94,7 +82,10 @@ ModelState touchdown_state(const Model& m, const std::vector<double>& p, const T
   // shoulder flexion = q26, elbow flexion = q27
   set(m, s.q, "q25", -td.hip_flexion_deg * kDeg, false);
   set(m, s.q, "q24", td.knee_flexion_deg * kDeg, false);
-  set(m, s.q, "q23", td.ankle_plantar_flexion_deg * kDeg - kPi / 2 + thetarfoot, false);
+  set(m, s.q, "q23",
+      std::isfinite(td.ankle_offset_rad) ? td.ankle_plantar_flexion_deg * kDeg - td.ankle_offset_rad
+                                         : td.ankle_plantar_flexion_deg * kDeg - kPi / 2 + thetarfoot,
+      false);
   set(m, s.q, "q26", td.shoulder_flexion_deg * kDeg, false);
   set(m, s.q, "q27", td.elbow_flexion_deg * kDeg, false);
   Eval e(m, p);
@@ -185,4 +176,4 @@ double standing_com_height(const Model& m, const std::vector<double>& p) {
   return e.out("poCM_y") - low;
 }
 
-}  // namespace kanegen::simulate
+}  // namespace kanegen::legacy

@@ -1,5 +1,8 @@
-// kanegen simulate: the thesis drop-jump simulation driver (McErlain-Naylor 2017, §7.4, §7.5.4;
-// issue 4 item 6). docs/simulation.md describes the formulation and the event handling.
+// The reference drop-jump driver: the thesis drop jump (McErlain-Naylor 2017, §7.4, §7.5.4) written
+// for the thesis model's names (toe/MTP/heel p1/p3/p5, the torque inputs rmtptq .. relbtq, q22..q27),
+// with its own CVODE loop. The scenario simulation (kanegen::simulate) must reproduce it: the
+// regression test and the bench compare the two. Its setup is built from a resolved scenario, so the
+// data live once, in the scenario files.
 //
 // State y = [q (nq); u (nu); theta_cc (n_gen, SEC formulation only)]. The right-hand side, per call:
 //   1. toe p1, MTP p3, heel p5 positions and velocities from the model's position/velocity outputs
@@ -25,64 +28,45 @@
 
 #include "kanegen/biomech/activation.h"
 #include "kanegen/biomech/contact.h"
-#include "kanegen/biomech/data.h"
+#include "kanegen/simulate/simulation.h"
+#include "kanegen/simulate/takeoff.h"
 #include "kanegen/biomech/generators.h"
 #include "kanegen/biomech/passive.h"
+#include "kanegen/biomech/series_elastic.h"
 #include "kanegen/dynamics.h"
 #include "kanegen/model.h"
 
-namespace kanegen::simulate {
+namespace kanegen::legacy {
+
+using simulate::TakeoffTracker;
 
 constexpr int kToe = 0, kMtp = 1, kHeel = 2;  // contact point order (p1, p3, p5)
 
 // ---------------------------------------------------------------------------------------------
-// take-off detection (§7.4, §7.5.4), independent of the integrator so that it can be tested on a
-// synthetic trajectory. Feed it the contact state of the three points after each event / sample.
-class TakeoffTracker {
- public:
-  explicit TakeoffTracker(double t_min = 0.2) : t_min_(t_min) {}
-  // t0 (s) and which points are in contact at t0
-  void start(double t0, const std::array<bool, 3>& in_contact);
-  // contact state just after time t (s, non-decreasing). Returns true when take-off happens at t:
-  // t >= t_min and no point in contact. Further calls after take-off return true and change nothing.
-  bool update(double t, const std::array<bool, 3>& in_contact);
-
-  bool taken_off() const { return taken_off_; }
-  double takeoff_time() const { return takeoff_time_; }            // s (NaN before take-off)
-  double flight_time_before_min() const { return flight_before_; } // s airborne before t_min
-  int flights_before_min() const { return flights_; }              // number of flights before t_min
-  double t_min() const { return t_min_; }
-
- private:
-  double t_min_;
-  bool airborne_ = false, taken_off_ = false;
-  double flight_start_ = 0, flight_before_ = 0;
-  double takeoff_time_ = std::numeric_limits<double>::quiet_NaN();
-  int flights_ = 0;
-};
-
-// ---------------------------------------------------------------------------------------------
-// touchdown posture (models/drop_jump/data/touchdown.toml)
+// touchdown posture
 struct TouchdownPosture {
-  double orientation = 1.4302;       // q3: lower trunk from the horizontal (rad), listing INPUT
-  double orientation_rate = -0.5252; // u3 (rad/s), listing INPUT
-  double com_vx = 0.744833;          // whole-body CoM velocity, anterior (m/s) (listing input vocmy, §7.4)
-  double com_vy = -3.354867;         // vertical (m/s) (listing input vocmz)
+  double orientation = 0;            // q3: lower trunk from the horizontal (rad)
+  double orientation_rate = 0;       // u3 (rad/s)
+  double com_vx = 0, com_vy = 0;     // whole-body CoM velocity (m/s)
   // anatomical joint angles (deg): Riener & Edrich conventions for hip/knee/ankle
-  double hip_flexion_deg = 30, knee_flexion_deg = 20, ankle_plantar_flexion_deg = 25;
-  double shoulder_flexion_deg = 20, elbow_flexion_deg = 30;
-  double toe_clearance_m = 0.003;    // toe height above the MTP (m): sets the MTP angle (MTP first contact)
+  double hip_flexion_deg = 0, knee_flexion_deg = 0, ankle_plantar_flexion_deg = 0;
+  double shoulder_flexion_deg = 0, elbow_flexion_deg = 0;
+  double toe_clearance_m = 0;        // toe height above the MTP (m): sets the MTP angle (MTP first contact)
+  // finite: q_ankle = plantar flexion - ankle_offset_rad (the scenario's arithmetic) instead of
+  // plantar flexion - pi/2 + thetarfoot
+  double ankle_offset_rad = std::numeric_limits<double>::quiet_NaN();
   // joint angular velocities in the same anatomical senses (deg/s)
   double hip_flexion_rate_deg_s = 0, knee_flexion_rate_deg_s = 0, ankle_plantar_flexion_rate_deg_s = 0;
   double shoulder_flexion_rate_deg_s = 0, elbow_flexion_rate_deg_s = 0, mtp_rate_deg_s = 0;
-  std::string source;                // file it was read from
 };
-TouchdownPosture load_touchdown(const std::string& path);  // throws std::runtime_error "file: what"
+// the posture of a drop-jump scenario's [initial] table (the thesis scenario's names)
+TouchdownPosture touchdown_of(const simulate::ScenarioFile& scenario, const simulate::Simulation& sim,
+                              bool scenario_arithmetic);
 
 // the model state at touchdown (§7.4): joint angles and rates from the posture, springs unstretched
 // with zero rate, toe at x = 0 and the MTP at height 0, toe/point velocities such that the CoM
 // velocity equals (com_vx, com_vy). Works for every drop-jump variant (coordinates looked up by name).
-struct ModelState { std::vector<double> q, u; };
+using simulate::ModelState;
 ModelState touchdown_state(const Model& model, const std::vector<double>& p, const TouchdownPosture& posture);
 
 // CoM height (m) of the standing posture (lower trunk vertical, sole flat on the ground at
@@ -110,11 +94,34 @@ struct DropJumpOptions {
   double accel_window = 0.05; // peak accelerations over [0, accel_window] (Fig 7.40: first 50 ms)
 };
 
+// the thesis' passive moments on the model's joint coordinates q22..q25 in that order
+struct PassiveTorqueRienerEdrich1999 {
+  double ankle_neutral_rad = 0, mtp_flat_rad = 0;  // pi/2 + thetarfoot, -thetarfoot
+  // finite: plantar flexion = q_ankle + ankle_offset_rad (the scenario's arithmetic) instead of
+  // pi + q_ankle - ankle_neutral_rad (the same angle, rounded differently)
+  double ankle_offset_rad = std::numeric_limits<double>::quiet_NaN();
+  biomech::MtpPassiveSide mtp_side = biomech::MtpPassiveSide::inferior;
+  bool include_mtp = true;
+  double bilateral_factor = 1.0;
+  void add_joint_torques(const double* q, double* tau) const noexcept;  // q, tau (6)
+};
+
+struct FootContactParams {
+  biomech::ContactVertical toe_mtp, heel;
+  biomech::ContactHorizontal horizontal;
+  biomech::ContactOptions options;
+  bool reanchor_each_touch = false;
+};
+
+struct ActivationSet {
+  std::vector<biomech::ActivationQuinticYeadonHiley2000> profiles;  // (n)
+};
+
 struct DropJumpSetup {
   biomech::GeneratorSet generators;
-  biomech::ActivationSet activations;
-  biomech::FootContactParams contact;
-  biomech::PassiveTorqueRienerEdrich1999 passive;
+  ActivationSet activations;
+  FootContactParams contact;
+  PassiveTorqueRienerEdrich1999 passive;
   std::vector<double> p;      // model parameters (np)
 };
 
@@ -195,18 +202,11 @@ struct DropJumpResult {
 DropJumpResult simulate_drop_jump(const Model& model, const DropJumpSetup& setup, const ModelState& initial,
                                   const DropJumpOptions& options = {});
 
-void write_csv(const DropJumpResult& result, const std::string& path);
-// the issue-4 item-7 summary.json (keys absent from the pin model omitted)
-std::string summary_json(const DropJumpResult& result);
+// the setup of a resolved thesis scenario (its joints in the order mtp, ankle, knee, hip, shoulder,
+// elbow; its contact elements toe, mtp, heel; quintic activations), with the options it implies
+// scenario_arithmetic: the ankle convention computed as the scenario does (its joint offset), so
+// that both drivers do the same floating-point operations
+DropJumpSetup setup_of(const simulate::Simulation& sim, bool scenario_arithmetic);
+DropJumpOptions options_of(const simulate::Simulation& sim);
 
-// the thesis drop jump's setup from a data directory (models/drop_jump/data): torque_generators.toml,
-// activation_appendix5.toml, ground_contact.toml, the passive moments summed over both legs like the
-// generators (bilateral_factor), and the model's default parameters with Table 7.10 (set_table_7_10).
-// Throws std::runtime_error "file: what" on bad data.
-DropJumpSetup load_thesis_setup(const std::string& data_dir, const Model& model);
-
-// Table 7.10 matched viscoelastic parameters of the model springs, set by name where the model has
-// them (the pin model lacks the joint springs)
-void set_table_7_10(const Model& model, std::vector<double>& p);
-
-}  // namespace kanegen::simulate
+}  // namespace kanegen::legacy

@@ -1,0 +1,77 @@
+// kanegen run SCENARIO -o OUTDIR [--set name=value ...] [--list-parameters]
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "commands.h"
+#include "jit.h"
+#include "kanegen/simulate/simulation.h"
+
+namespace kanegen::cli {
+namespace {
+
+// name, value, unit and origin of every number of the scenario, then the model's parameters it
+// leaves at their defaults
+void list_parameters(const simulate::ScenarioFile& f, const Model& m, const std::string& model_file) {
+  std::vector<std::string> set;
+  for (const simulate::Parameter& p : f.parameters()) {
+    std::string unit = p.unit;
+    if (p.name.rfind("model.", 0) == 0) {
+      set.push_back(p.name.substr(6));
+      const int i = m.parameter_index(p.name.substr(6));
+      if (i >= 0) unit = m.abi().parameter_units[i];
+    }
+    fmt::print("{}\t{}\t{}\t{}\n", p.name, p.value, unit, p.at.str());
+  }
+  const std::vector<double> d = m.default_parameters();
+  for (int i = 0; i < m.np(); ++i) {
+    const std::string& n = m.parameter_names()[i];
+    if (std::find(set.begin(), set.end(), n) != set.end()) continue;
+    fmt::print("model.{}\t{}\t{}\t{} (model default)\n", n, d[i], m.abi().parameter_units[i], model_file);
+  }
+}
+
+}  // namespace
+
+void add_run_command(CLI::App& app) {
+  struct Opts {
+    std::string scenario, out;
+    std::vector<std::string> sets;
+    bool list = false;
+  };
+  auto o = std::make_shared<Opts>();
+  CLI::App* cmd = app.add_subcommand("run", "simulate a scenario file (docs/scenario-format.md): summary.json, timeseries.csv");
+  cmd->add_option("SCENARIO", o->scenario, "scenario file (.toml)")->required();
+  cmd->add_option("-o,--out", o->out, "output folder: summary.json and timeseries.csv");
+  cmd->add_option("--set", o->sets, "name=value: any number (or switch, text) of the scenario by its dotted name")
+      ->take_all();
+  cmd->add_flag("--list-parameters", o->list, "print name, value, unit and origin of every number, and exit");
+  cmd->callback([o]() {
+    simulate::ScenarioFile file = simulate::ScenarioFile::load(o->scenario);
+    for (const std::string& a : o->sets) file.set(a);
+    const simulate::ScenarioModel sm = simulate::scenario_model(file);
+    RunnableModel rm = load_runnable_model(sm.file);
+    const Model& m = *rm.model;
+    if (o->list) {
+      list_parameters(file, m, sm.file);
+      return;
+    }
+    if (o->out.empty()) throw std::runtime_error("run: give the output folder (-o OUTDIR)");
+    const simulate::Simulation sim = simulate::resolve_simulation(file, m);
+    const simulate::SimulationResult r = simulate::simulate(sim, simulate::initial_state(sim));
+    std::filesystem::create_directories(o->out);
+    simulate::write_timeseries(r, o->out + "/timeseries.csv");
+    simulate::write_summary(r, o->out + "/summary.json");
+    fmt::print("{}: {} ({} DOF): {} at {:.4f} s, jump height {}, {} RHS evaluations, {:.3f} s; wrote {}/summary.json, "
+               "timeseries.csv\n",
+               o->scenario, m.name(), m.nu(), r.taken_off ? "take-off" : "no take-off, stopped",
+               r.taken_off ? r.contact_time_s : r.t_final,
+               r.taken_off && sim.jump.enabled ? fmt::format("{:.4f} m", r.jump_height_m) : std::string("-"),
+               r.rhs_evaluations, r.wall_time_s, o->out);
+  });
+}
+
+}  // namespace kanegen::cli

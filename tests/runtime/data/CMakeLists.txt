@@ -1,0 +1,14 @@
+# tests of the recording readers (runtime/data): small files the tests write, fuzzed copies of
+# them, and the real recordings in KANEGEN_SHARED_DIR/data/real (skipped when absent)
+add_executable(kanegen_data_test
+  channel_table_test.cpp
+  trc_test.cpp
+  storage_test.cpp
+  c3d_test.cpp
+  real_data_test.cpp
+)
+target_link_libraries(kanegen_data_test PRIVATE kanegen::data GTest::gtest_main)
+target_compile_definitions(kanegen_data_test PRIVATE
+  KANEGEN_SHARED_DIR="${KANEGEN_SHARED_DIR}"
+  KANEGEN_DATA_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+gtest_discover_tests(kanegen_data_test TEST_PREFIX "data.")
