@@ -14,6 +14,8 @@ kanegen_repository_model(rigid_body_3d rigid_body_3d/rigid_body_3d.toml)
 kanegen_repository_model(drop_jump_compliant drop_jump/compliant.toml)
 kanegen_repository_model(drop_jump_pin drop_jump/pin.toml)
 kanegen_repository_model(drop_jump_pin_knee drop_jump/pin_knee.toml)
+# a second layout for scenarios: a four-segment single-leg hopper (examples/hopper)
+kanegen_repository_model(hopper hopper/hopper.toml)
 set(KANEGEN_MODELS ${KANEGEN_MODELS} PARENT_SCOPE)
 
 # refresh the checked-in copies: cmake --build build --target kanegen_update_generated

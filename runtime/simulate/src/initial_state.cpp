@@ -34,8 +34,8 @@ void set_posture(const Simulation& s, const std::vector<std::pair<int, double>>&
   for (const auto& [j, a] : joint_angle) out[s.joints[j].q] = joint_coordinate(s.joints[j], a);
 }
 
-// the coordinate of `c.joint` that puts element c.element c.height above the ground element, with
-// it anterior when asked: bracketed on a 0.5 deg grid over (-pi, pi] (the height has two roots per
+// the coordinate of `c.joint` that puts element c.element c.height above the ground element, ahead
+// of it (anterior) or behind it: bracketed on a 0.5 deg grid over (-pi, pi] (the height has two roots per
 // turn), then bisected
 void solve_clearance(const Simulation& s, const InitialSpec::Clearance& c, std::vector<double>& q,
                      const std::vector<double>& u, Outputs& e) {
@@ -50,7 +50,7 @@ void solve_clearance(const Simulation& s, const InitialSpec::Clearance& c, std::
   auto ahead = [&](double x) {
     q[iq] = x;
     e.run(q, u);
-    return !c.anterior || e.y[a.outputs[0]] > e.y[g.outputs[0]];
+    return (e.y[a.outputs[0]] > e.y[g.outputs[0]]) == c.anterior;
   };
   constexpr int kGrid = 720;
   double lo = 0, hi = 0;
@@ -83,7 +83,8 @@ void solve_clearance(const Simulation& s, const InitialSpec::Clearance& c, std::
                                     c.max_abs_angle / kDeg, a.name));
 }
 
-// the body moved so that the ground element is at height 0 (and one element at a horizontal position)
+// the body moved so that the ground element is at its height (0: touching) and one element at a
+// horizontal position
 void place_on_ground(const Simulation& s, std::vector<double>& q, const std::vector<double>& u, Outputs& e) {
   const InitialSpec& in = s.initial;
   if (in.horizontal_element >= 0) {
@@ -93,7 +94,7 @@ void place_on_ground(const Simulation& s, std::vector<double>& q, const std::vec
   }
   q[in.vertical_coordinate] = 0.0;
   e.run(q, u);
-  q[in.vertical_coordinate] = -e.y[s.contacts[in.ground_element].outputs[1]];
+  q[in.vertical_coordinate] = in.ground_height - e.y[s.contacts[in.ground_element].outputs[1]];
   e.run(q, u);
   for (std::size_t i = 0; i < s.contacts.size(); ++i)
     if (e.y[s.contacts[i].outputs[1]] < -1e-12)

@@ -422,8 +422,11 @@ class Resolver {
     joint_values(t, "joint_rates_deg_s", in.joint_rate, false);
     if (t.has("ground")) {
       const Table g = t.table("ground");
-      g.only({"element", "vertical_coordinate", "horizontal_element", "horizontal_coordinate", "horizontal_position_m"});
+      g.only({"element", "height_m", "vertical_coordinate", "horizontal_element", "horizontal_coordinate",
+              "horizontal_position_m"});
       in.ground_element = contact(g.string("element"), g.need("element").at);
+      in.ground_height = g.number_or("height_m", 0.0);
+      if (!(in.ground_height >= 0)) g.error("height_m", "height_m must be >= 0");
       in.vertical_coordinate = coordinate(g.string("vertical_coordinate"), g.need("vertical_coordinate").at);
       if (g.has("horizontal_element")) {
         in.horizontal_element = contact(g.string("horizontal_element"), g.need("horizontal_element").at);

@@ -61,7 +61,7 @@ void SimulationRhs::roots(double t, const double* y, double* z) noexcept {
                         ? biomech::vertical_force_unclamped(sim_.contacts[i].vertical, opt, ps_[i]) * 1e-3
                         : 1.0;
   }
-  z[nc] = t - sim_.events.takeoff_min_time;
+  z[nc] = t - takeoff_earliest_;
 }
 
 void SimulationRhs::contact_forces(double t, const double* y) noexcept {

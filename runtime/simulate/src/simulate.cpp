@@ -52,8 +52,7 @@ class Run : public EventHandler {
  public:
   Run(const Simulation& s, SimulationRhs& rhs, double* y, SimulationResult& res)
       : s_(s), m_(*s.model), rhs_(rhs), y_(y), res_(res), nc_(s.contacts.size()), ps_(nc_), contact_(nc_, 0),
-        burst_(nc_, 0), burst_last_(nc_, -1.0), ydot_(rhs.size()), yo_(m_.ny()),
-        tracker_(s.events.takeoff_min_time) {
+        burst_(nc_, 0), burst_last_(nc_, -1.0), ydot_(rhs.size()), yo_(m_.ny()) {
     res_.columns = column_names(s);
     row_.resize(res_.columns.size());
     for (const MetricSpec& mt : s.metrics) {
@@ -72,14 +71,14 @@ class Run : public EventHandler {
   // contact at t0: below ground, or on it moving down; anchored there
   void start(double t0) {
     rhs_.points(t0, y_, ps_);
-    bool any = false;
+    rhs_.set_takeoff_earliest(s_.events.t_end + 1.0);  // no take-off root before the first touchdown
     for (std::size_t i = 0; i < nc_; ++i) {
       contact_[i] = ps_[i].z < 0 || (ps_[i].z <= 1e-12 && ps_[i].zdot < 0);
-      if (contact_[i]) rhs_.anchors()[i] = {true, ps_[i].y};
-      any = any || contact_[i];
+      if (contact_[i]) {
+        rhs_.anchors()[i] = {true, ps_[i].y};
+        first_touchdown(t0);
+      }
     }
-    tracker_.start(t0, any);
-    if (any) res_.first_touchdown_s = t0;
     observe(t0, true);
   }
 
@@ -102,7 +101,7 @@ class Run : public EventHandler {
       if (found[i] != 0) set_contact(i, found[i] < 0, t);
     }
     observe(t, false);
-    if (tracker_.update(t, any_contact()) && s_.events.stop_at_takeoff) {
+    if (takeoff_now(t)) {
       takeoff(t);
       observe(t, true);
       return true;
@@ -118,7 +117,7 @@ class Run : public EventHandler {
       else if (ps_[i].z > 1e-9 && contact_[i]) set_contact(i, false, t);
     }
     observe(t, true);
-    if (tracker_.update(t, any_contact()) && s_.events.stop_at_takeoff) {
+    if (takeoff_now(t)) {
       takeoff(t);
       return true;
     }
@@ -145,6 +144,20 @@ class Run : public EventHandler {
 
   bool any_contact() const { return std::any_of(contact_.begin(), contact_.end(), [](char c) { return c != 0; }); }
 
+  // the first touchdown starts the contact phase: take-off is looked for from t_min after it
+  void first_touchdown(double t) {
+    if (std::isfinite(res_.first_touchdown_s)) return;
+    res_.first_touchdown_s = t;
+    tracker_ = TakeoffTracker(t + s_.events.takeoff_min_time);
+    tracker_.start(t, true);
+    rhs_.set_takeoff_earliest(t + s_.events.takeoff_min_time);
+  }
+
+  // take-off at t (after the first touchdown, the rule of TakeoffTracker), when it ends the run
+  bool takeoff_now(double t) {
+    return std::isfinite(res_.first_touchdown_s) && tracker_.update(t, any_contact()) && s_.events.stop_at_takeoff;
+  }
+
   // element i touched down (on) or lifted off at t: its flag, its anchor (the first touch holds
   // unless reanchor_each_touch) and its clamp event
   void set_contact(std::size_t i, bool on, double t) {
@@ -152,7 +165,7 @@ class Run : public EventHandler {
     if (on) {
       auto& a = rhs_.anchors()[i];
       if (!a.touched || s_.ground.reanchor_each_touch) a = {true, ps_[i].y};
-      if (!std::isfinite(res_.first_touchdown_s)) res_.first_touchdown_s = t;
+      first_touchdown(t);
     }
     rhs_.set_clamp_event(static_cast<int>(i), true);
     burst_[i] = 0;
@@ -233,7 +246,7 @@ class Run : public EventHandler {
     rhs_.evaluate(t, y_, ydot_.data());
     m_.abi().outputs(t, y_, y_ + m_.nq(), rhs_.data().udot.data(), rhs_.inputs().data(), s_.p.data(), yo_.data());
     res_.taken_off = true;
-    res_.contact_time_s = t;
+    res_.contact_time_s = t - res_.first_touchdown_s;
     if (!s_.jump.enabled) return;
     const double gabs = std::fabs(s_.p[s_.jump.gravity]);
     res_.takeoff_com_height_m = yo_[s_.jump.com_height];
@@ -254,7 +267,7 @@ class Run : public EventHandler {
   std::vector<int> burst_;
   std::vector<double> burst_last_, ydot_, yo_, row_, slip_, peak_time_;
   std::vector<std::vector<double>> ratio_peaks_;
-  TakeoffTracker tracker_;
+  TakeoffTracker tracker_{0.0};
 };
 
 }  // namespace

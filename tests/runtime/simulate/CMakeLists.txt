@@ -13,11 +13,13 @@ add_executable(kanegen_simulate_test
   generators_test.cpp
   simulation_test.cpp
   regression_test.cpp
+  hopper_test.cpp
 )
 target_link_libraries(kanegen_simulate_test PRIVATE kanegen::simulate kanegen_legacy_drop_jump GTest::gtest_main
-  kanegen::model_drop_jump_compliant kanegen::model_drop_jump_pin)
+  kanegen::model_drop_jump_compliant kanegen::model_drop_jump_pin kanegen::model_hopper)
 target_compile_definitions(kanegen_simulate_test PRIVATE
-  KANEGEN_THESIS_EXAMPLES="${PROJECT_SOURCE_DIR}/examples/thesis")
+  KANEGEN_THESIS_EXAMPLES="${PROJECT_SOURCE_DIR}/examples/thesis"
+  KANEGEN_HOPPER_EXAMPLES="${PROJECT_SOURCE_DIR}/examples/hopper")
 gtest_discover_tests(kanegen_simulate_test TEST_PREFIX "simulate.")
 
 # the thesis examples' programs (posture scan, jump-height optimiser), built here until examples/ has
@@ -40,3 +42,9 @@ if(TARGET kanegen_optimise_jump)
       -DOUT=${CMAKE_CURRENT_BINARY_DIR}/optimise_jump_out
       -P ${CMAKE_CURRENT_SOURCE_DIR}/optimise_jump.cmake)
 endif()
+
+# the hopper scenario from files alone, as a user runs it: kanegen run examples/hopper/landing.toml
+add_test(NAME examples_hopper_run
+  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:kanegen> -DSCENARIO=${PROJECT_SOURCE_DIR}/examples/hopper/landing.toml
+    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/hopper_run_out -P ${CMAKE_CURRENT_SOURCE_DIR}/hopper_run.cmake)
+set_tests_properties(examples_hopper_run PROPERTIES ENVIRONMENT "KANEGEN_CACHE_DIR=${CMAKE_BINARY_DIR}/model-cache")

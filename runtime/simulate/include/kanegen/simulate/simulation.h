@@ -90,7 +90,8 @@ struct PassiveElement {
 struct InitialSpec {
   std::vector<std::pair<int, double>> q, u;                   // model index, value
   std::vector<std::pair<int, double>> joint_angle, joint_rate;  // joint index, anatomical rad, rad/s
-  int ground_element = -1;         // element placed at height 0 (-1: no placement)
+  int ground_element = -1;         // element placed at ground_height (-1: no placement)
+  double ground_height = 0;        // m: 0 touching, > 0 a drop from that height
   int vertical_coordinate = -1;    // coordinate moving the whole body vertically
   int horizontal_element = -1, horizontal_coordinate = -1;
   double horizontal_position = 0;  // m
@@ -98,7 +99,7 @@ struct InitialSpec {
     int element = -1;              // this element `height` above ground_element
     double height = 0;             // m
     int joint = -1;                // by this joint's coordinate, searched over (-pi, pi]
-    bool anterior = true;          // with the element ahead of ground_element
+    bool anterior = true;          // with the element ahead of ground_element (false: behind it)
     double max_abs_angle = 0;      // rad, the joint's anatomical angle limit (0: none)
   };
   std::vector<Clearance> clearances;
@@ -118,7 +119,9 @@ struct IntegratorSpec {
 
 struct EventSpec {
   double t_end = 1.0;            // s
-  double takeoff_min_time = 0.2; // s: take-off is the first time >= this with no element in contact
+  // s: take-off is the first time at least this long after the first touchdown with no element in
+  // contact (contact time: take-off - first touchdown)
+  double takeoff_min_time = 0.2;
   bool stop_at_takeoff = true;
 };
 
@@ -198,10 +201,12 @@ class SimulationRhs {
   int n_roots() const { return 2 * static_cast<int>(sim_.contacts.size()) + 1; }
   // y (size()) -> ydot (size()); 0 ok, 1 recoverable failure. noexcept, no allocation.
   int evaluate(double t, const double* y, double* ydot) noexcept;
-  // roots: z[i] element i's height (m); z[n] = t - t_min; z[n + 1 + i] element i's unclamped
+  // roots: z[i] element i's height (m); z[n] = t - the earliest take-off; z[n + 1 + i] element i's unclamped
   // vertical force (kN) below ground with the exact clamp on, else 1
   void roots(double t, const double* y, double* z) noexcept;
   void set_clamp_event(int i, bool on) noexcept { clamp_on_[i] = on; }
+  // t_min of the take-off root z[n] = t - t_min: the first touchdown + EventSpec::takeoff_min_time
+  void set_takeoff_earliest(double t) noexcept { takeoff_earliest_ = t; }
   // element states at y
   void points(double t, const double* y, std::vector<biomech::PointState>& s) noexcept;
   const std::vector<double>& inputs() const { return r_; }  // (nr) of the last evaluate()
@@ -224,12 +229,13 @@ class SimulationRhs {
   std::vector<biomech::ContactAnchor> anchors_;
   std::vector<char> clamp_on_;
   const kanegen_output_group* group_ = nullptr;
+  double takeoff_earliest_ = 0;
 };
 
 // ---------------------------------------------------------------------------------------------
 struct SimulationResult {
   bool taken_off = false;
-  double contact_time_s = 0;         // take-off time (touchdown at t = 0)
+  double contact_time_s = 0;         // take-off - first touchdown (s)
   double t_final = 0;
   double takeoff_com_height_m = 0, takeoff_com_vx = 0, takeoff_com_vy = 0;
   double standing_com_height_m = 0;

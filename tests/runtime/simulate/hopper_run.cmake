@@ -1,0 +1,25 @@
+# kanegen run on the hopper scenario as a user runs it: the model generated and compiled from its file,
+# summary.json and timeseries.csv written, the hop found; a bad --set is refused with the name, and
+# leaves no output
+execute_process(COMMAND "${EXE}" run "${SCENARIO}" -o "${OUT}" RESULT_VARIABLE rc OUTPUT_VARIABLE text ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "kanegen run failed (${rc}): ${text}${err}")
+endif()
+file(READ "${OUT}/summary.json" json)
+string(JSON off GET "${json}" taken_off)
+string(JSON t GET "${json}" contact_time_s)
+string(JSON peak GET "${json}" peak_grf_vertical_N)
+if(NOT off STREQUAL "ON" OR t LESS 0.1 OR peak LESS 1400)
+  message(FATAL_ERROR "hopper: taken_off ${off}, contact time ${t} s, peak GRF ${peak} N")
+endif()
+file(STRINGS "${OUT}/timeseries.csv" lines LIMIT_COUNT 2)
+list(GET lines 0 header)
+if(NOT header MATCHES "^time_s,grf_x_N,grf_y_N,.*,gen_hip_flexor_Nm,act_hip_flexor,.*impulse_z_Ns$")
+  message(FATAL_ERROR "hopper: time-series header ${header}")
+endif()
+execute_process(COMMAND "${EXE}" run "${SCENARIO}" -o "${OUT}/bad" --set "contact_group.toe.k1=1"
+  RESULT_VARIABLE rc OUTPUT_VARIABLE text ERROR_VARIABLE err)
+if(rc EQUAL 0 OR NOT err MATCHES "no number, switch or text 'contact_group.toe.k1'" OR EXISTS "${OUT}/bad")
+  message(FATAL_ERROR "a bad --set: exit ${rc}, '${err}'")
+endif()
+message(STATUS "hopper: take-off after ${t} s of contact, peak GRF ${peak} N")
