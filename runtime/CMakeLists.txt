@@ -22,4 +22,5 @@ add_subdirectory(biomech)
 # the drop-jump simulation driver (thesis §7.4)
 add_subdirectory(simulate)
 add_subdirectory(data)
+add_subdirectory(fit)
 

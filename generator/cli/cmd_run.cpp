@@ -50,6 +50,7 @@ void add_run_command(CLI::App& app) {
       ->take_all();
   cmd->add_flag("--list-parameters", o->list, "print name, value, unit and origin of every number, and exit");
   cmd->callback([o]() {
+    if (o->out.empty() && !o->list) throw std::runtime_error("run: give the output folder (-o OUTDIR)");
     simulate::ScenarioFile file = simulate::ScenarioFile::load(o->scenario);
     for (const std::string& a : o->sets) file.set(a);
     const simulate::ScenarioModel sm = simulate::scenario_model(file);
@@ -59,16 +60,18 @@ void add_run_command(CLI::App& app) {
       list_parameters(file, m, sm.file);
       return;
     }
-    if (o->out.empty()) throw std::runtime_error("run: give the output folder (-o OUTDIR)");
     const simulate::Simulation sim = simulate::resolve_simulation(file, m);
     const simulate::SimulationResult r = simulate::simulate(sim, simulate::initial_state(sim));
     std::filesystem::create_directories(o->out);
     simulate::write_timeseries(r, o->out + "/timeseries.csv");
     simulate::write_summary(r, o->out + "/summary.json");
-    fmt::print("{}: {} ({} DOF): {} at {:.4f} s, jump height {}, {} RHS evaluations, {:.3f} s; wrote {}/summary.json, "
+    const std::string outcome =
+        r.taken_off ? fmt::format("take-off at {:.4f} s after {:.4f} s of contact", r.first_touchdown_s + r.contact_time_s,
+                                  r.contact_time_s)
+                    : fmt::format("no take-off, stopped at {:.4f} s", r.t_final);
+    fmt::print("{}: {} ({} DOF): {}, jump height {}, {} RHS evaluations, {:.3f} s; wrote {}/summary.json, "
                "timeseries.csv\n",
-               o->scenario, m.name(), m.nu(), r.taken_off ? "take-off" : "no take-off, stopped",
-               r.taken_off ? r.contact_time_s : r.t_final,
+               o->scenario, m.name(), m.nu(), outcome,
                r.taken_off && sim.jump.enabled ? fmt::format("{:.4f} m", r.jump_height_m) : std::string("-"),
                r.rhs_evaluations, r.wall_time_s, o->out);
   });

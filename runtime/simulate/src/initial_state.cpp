@@ -67,7 +67,7 @@ void solve_clearance(const Simulation& s, const InitialSpec::Clearance& c, std::
     f0 = f1;
   }
   if (!found)
-    throw ScenarioError(fmt::format("{}: initial state: no angle of joint '{}' puts '{}' {} m above '{}'", s.name,
+    throw ScenarioError(fmt::format("{}: initial state: no angle of joint '{}' puts '{}' {} m above '{}'", s.initial.at.str(),
                                     s.joints[c.joint].name, a.name, c.height, g.name));
   const bool lo_below = rise(lo) <= 0;
   for (int it = 0; it < 100 && hi - lo > 1e-15; ++it) {
@@ -79,7 +79,7 @@ void solve_clearance(const Simulation& s, const InitialSpec::Clearance& c, std::
   const double angle = j.sign * q[iq] + j.offset;
   if (c.max_abs_angle > 0 && std::fabs(angle) > c.max_abs_angle)
     throw ScenarioError(fmt::format("{}: initial state: the touchdown posture puts joint '{}' at {:.0f} deg "
-                                    "(more than {:.0f}) to clear '{}'", s.name, j.name, angle / kDeg,
+                                    "(more than {:.0f}) to clear '{}'", s.initial.at.str(), j.name, angle / kDeg,
                                     c.max_abs_angle / kDeg, a.name));
 }
 
@@ -96,10 +96,17 @@ void place_on_ground(const Simulation& s, std::vector<double>& q, const std::vec
   e.run(q, u);
   q[in.vertical_coordinate] = in.ground_height - e.y[s.contacts[in.ground_element].outputs[1]];
   e.run(q, u);
+  // the root coordinates translate the whole body (coefficient 1): checked
+  if (std::fabs(e.y[s.contacts[in.ground_element].outputs[1]] - in.ground_height) > 1e-9 ||
+      (in.horizontal_element >= 0 &&
+       std::fabs(e.y[s.contacts[in.horizontal_element].outputs[0]] - in.horizontal_position) > 1e-9))
+    throw ScenarioError(fmt::format("{}: initial state: '{}' and '{}' do not translate the whole body",
+                                    s.initial.at.str(), s.model->q_names()[in.vertical_coordinate],
+                                    in.horizontal_coordinate >= 0 ? s.model->q_names()[in.horizontal_coordinate] : "-"));
   for (std::size_t i = 0; i < s.contacts.size(); ++i)
     if (e.y[s.contacts[i].outputs[1]] < -1e-12)
       throw ScenarioError(fmt::format("{}: initial state: the touchdown posture puts '{}' below ground ({:.4f} m)",
-                                      s.name, s.contacts[i].name, e.y[s.contacts[i].outputs[1]]));
+                                      s.initial.at.str(), s.contacts[i].name, e.y[s.contacts[i].outputs[1]]));
 }
 
 // the root speeds for the CoM velocity: the root translation moves the body rigidly, so it enters
@@ -115,7 +122,7 @@ void solve_com_velocity(const Simulation& s, const std::vector<double>& q, std::
   e.run(q, u);
   for (int k = 0; k < 2; ++k)
     if (std::fabs(e.y[in.com_outputs[k]] - in.com_target[k]) > 1e-9)
-      throw ScenarioError(fmt::format("{}: initial state: the CoM velocity is not reached through '{}'", s.name,
+      throw ScenarioError(fmt::format("{}: initial state: the CoM velocity is not reached through '{}'", s.initial.at.str(),
                                       s.model->u_names()[in.com_speeds[k]]));
 }
 

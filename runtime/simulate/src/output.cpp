@@ -29,10 +29,12 @@ std::string summary_json(const SimulationResult& r) {
   }
   j["taken_off"] = r.taken_off;
   j["takeoff_com_height_m"] = r.taken_off ? number(r.takeoff_com_height_m) : nlohmann::ordered_json();
-  j["takeoff_com_velocity_m_s"] = r.taken_off ? nlohmann::ordered_json::array({number(r.takeoff_com_vx), number(r.takeoff_com_vy)})
-                                              : nlohmann::ordered_json();
+  j["takeoff_com_velocity_m_s"] = r.taken_off && std::isfinite(r.takeoff_com_vx)
+                                     ? nlohmann::ordered_json::array({number(r.takeoff_com_vx), number(r.takeoff_com_vy)})
+                                     : nlohmann::ordered_json();
   j["standing_com_height_m"] = number(r.standing_com_height_m);
   j["first_touchdown_s"] = number(r.first_touchdown_s);
+  j["takeoff_s"] = r.taken_off ? number(r.first_touchdown_s + r.contact_time_s) : nlohmann::ordered_json();
   j["flights_before_min"] = r.flights_before_min;
   j["flight_time_before_min_s"] = number(r.flight_time_before_min_s);
   j["t_final_s"] = number(r.t_final);

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "kanegen/simulate/simulation.h"
-#include "scenario_read.h"
+#include "kanegen/simulate/table_reader.h"
 
 namespace kanegen::simulate {
 namespace {
@@ -26,7 +26,9 @@ class Resolver {
                "activation", "passive", "initial", "integrator", "events", "jump", "output", "metric"});
     model(root.table("model"));
     if (const Value* j = root.get("joint")) joints(*j);
+    if (root.has("ground")) ground_options(root.table("ground"));
     if (root.has("contact")) contacts(root);
+    else if (root.has("contact_group")) fail(root.need("contact_group").at, "[contact_group] without [[contact]] elements");
     actuators(root);
     if (const Value* p = root.get("passive")) passive(*p);
     if (root.has("integrator")) integrator(root.table("integrator"));
@@ -145,7 +147,6 @@ class Resolver {
 
   void contacts(const Table& root) {
     const Table g = root.table("ground");
-    ground_options(g);
     const Table groups = root.table("contact_group");
     for (const Value& e : entries(root.need("contact"), "contact")) {
       Table t(e, fmt::format("contact '{}'", e.entry_name()));
@@ -379,8 +380,12 @@ class Resolver {
     i.rtol = t.number_or("rtol", i.rtol);
     i.atol = t.number_or("atol", i.atol);
     i.max_step = t.number_or("max_step_s", i.max_step);
-    i.max_steps = static_cast<long>(t.number_or("max_steps", static_cast<double>(i.max_steps)));
-    i.max_restarts = static_cast<int>(t.number_or("max_restarts", i.max_restarts));
+    const double steps = t.number_or("max_steps", static_cast<double>(i.max_steps));
+    const double restarts = t.number_or("max_restarts", i.max_restarts);
+    if (!(steps >= 1) || steps != std::floor(steps)) t.error("max_steps", "max_steps must be a whole number >= 1");
+    if (!(restarts >= 0) || restarts != std::floor(restarts)) t.error("max_restarts", "max_restarts must be a whole number >= 0");
+    i.max_steps = static_cast<long>(steps);
+    i.max_restarts = static_cast<int>(restarts);
     i.second_order_solver = t.boolean_or("second_order_solver", i.second_order_solver);
     if (!(i.rtol > 0) || !(i.atol > 0)) t.error("rtol", "tolerances must be > 0");
   }
@@ -391,6 +396,7 @@ class Resolver {
     s_.events.takeoff_min_time = t.number_or("takeoff_min_time_s", s_.events.takeoff_min_time);
     s_.events.stop_at_takeoff = t.boolean_or("stop_at_takeoff", true);
     if (!(s_.events.t_end > 0)) t.error("t_end_s", "t_end_s must be > 0");
+    if (!(s_.events.takeoff_min_time >= 0)) t.error("takeoff_min_time_s", "takeoff_min_time_s must be >= 0");
   }
 
   // ---- initial state ----
@@ -407,7 +413,7 @@ class Resolver {
       const double x = t.number_of(v, k.c_str());
       const JointSpec& js = s_.joints[j];
       if (check_range && (x * kDeg < js.range_lo || x * kDeg > js.range_hi))
-        fail(v.at, fmt::format("{}.{}.{} = {} deg is outside joint '{}''s range of motion [{:g}, {:g}] deg", t.where(), key, k, x, k,
+        fail(v.at, fmt::format("{}.{}.{} = {} deg is outside the range of motion of joint '{}', [{:g}, {:g}] deg", t.where(), key, k, x, k,
                                js.range_lo / kDeg, js.range_hi / kDeg));
       out.emplace_back(j, x * kDeg);
     }
@@ -416,6 +422,7 @@ class Resolver {
   void initial(const Table& t) {
     t.only({"coordinates", "speeds", "joint_angles_deg", "joint_rates_deg_s", "ground", "clearance", "com_velocity"});
     InitialSpec& in = s_.initial;
+    in.at = t.value().at;
     named_values(t, "coordinates", false, in.q);
     named_values(t, "speeds", true, in.u);
     joint_values(t, "joint_angles_deg", in.joint_angle, true);
@@ -496,6 +503,9 @@ class Resolver {
       ct.only({"name", "output", "input", "contact", "quantity"});
       ColumnSpec col;
       col.name = ct.string("name");
+      if (ct.has("output") + ct.has("input") + ct.has("contact") != 1)
+        fail(c.at, fmt::format("column '{}': give one of output, input or contact", col.name));
+      if (ct.has("quantity") && !ct.has("contact")) ct.error("quantity", "quantity goes with contact");
       if (ct.has("output")) {
         col.source = ColumnSpec::Source::output;
         col.index = output(ct.string("output"), ct.need("output").at);
@@ -513,6 +523,9 @@ class Resolver {
       }
       for (const ColumnSpec& o : s_.columns)
         if (o.name == col.name) fail(c.at, fmt::format("column '{}' appears twice", col.name));
+      if (col.name == "time_s" || col.name.rfind("gen_", 0) == 0 || col.name.rfind("act_", 0) == 0 ||
+          col.name.rfind("impulse_", 0) == 0)
+        fail(c.at, fmt::format("column name '{}': time_s, gen_*, act_* and impulse_* are the generated columns'", col.name));
       s_.columns.push_back(col);
     }
   }
@@ -558,8 +571,21 @@ class Resolver {
         m.output = output(t.string("reference"), t.need("reference").at);
         m.window = t.number("window_s");
         keyed_outputs(t, m);
+        for (std::size_t k = 0; k < m.keys.size(); ++k)
+          if (m.of[k].size() != 1) t.error("of", fmt::format("'{}': one output per key", m.keys[k]));
       } else {
         t.error("kind", fmt::format("unknown metric kind '{}' (peak, compression, slip, max, peak_ratio_pct)", kind));
+      }
+      for (const std::string& n : {m.name, m.time_name}) {
+        if (n.empty()) continue;
+        const char* fixed[] = {"contact_time_s", "jump_height_m", "taken_off", "takeoff_com_height_m",
+                               "takeoff_com_velocity_m_s", "standing_com_height_m", "first_touchdown_s", "takeoff_s",
+                               "flights_before_min", "flight_time_before_min_s", "t_final_s", "rhs_evaluations", "steps",
+                               "events", "jacobians", "solver_restarts", "clamp_events_suspended", "wall_time_s"};
+        if (std::find(std::begin(fixed), std::end(fixed), n) != std::end(fixed))
+          fail(e.at, fmt::format("metric name '{}' is a key summary.json always has", n));
+        for (const MetricSpec& o : s_.metrics)
+          if (o.name == n || o.time_name == n) fail(e.at, fmt::format("metric name '{}' appears twice", n));
       }
       s_.metrics.push_back(m);
     }

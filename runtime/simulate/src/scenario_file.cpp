@@ -17,8 +17,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr const char* kFormat = "kanegen.scenario/1";
-
 [[noreturn]] void fail(const Location& at, const std::string& what) {
   throw ScenarioError(fmt::format("{}: {}", at.str(), what));
 }
@@ -97,6 +95,29 @@ void merge(Value& base, Value over) {
   base = std::move(over);
 }
 
+// within one file a named entry appears once; `replace` (true or false) is the merge's, not data
+void check_entries(Value& v) {
+  if (v.is_table())
+    for (auto& [k, c] : v.fields) check_entries(c);
+  if (!is_named_table_array(v)) return;
+  for (std::size_t i = 0; i < v.items.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j)
+      if (v.items[j].entry_name() == v.items[i].entry_name())
+        fail(v.items[i].at, fmt::format("'{}' appears twice in this file", v.items[i].entry_name()));
+    if (const Value* r = v.items[i].get("replace"); r && r->kind != Value::Kind::boolean)
+      fail(r->at, "'replace' must be true or false");
+  }
+}
+
+void strip_replace(Value& v) {
+  if (v.is_table())
+    for (auto& [k, c] : v.fields) strip_replace(c);
+  if (!is_named_table_array(v)) return;
+  for (Value& e : v.items)
+    e.fields.erase(std::remove_if(e.fields.begin(), e.fields.end(), [](auto& kv) { return kv.first == "replace"; }),
+                   e.fields.end());
+}
+
 // [remove] kind = ["name", ...]: drop named entries of the arrays merged so far
 void apply_remove(Value& root, const Value& remove) {
   if (!remove.is_table()) fail(remove.at, "[remove] must be a table of name lists");
@@ -135,20 +156,23 @@ void resolve_paths(Value& root, const fs::path& dir) {
   if (Value* f = model->get("file")) fix(*f);
 }
 
-Value load_tree(const std::string& text, const std::string& name, std::vector<std::string>& stack);
+Value load_tree(const std::string& text, const std::string& name, std::vector<std::string>& stack,
+                const std::string& format);
 
-Value load_file(const std::string& given, const Location& from, std::vector<std::string>& stack) {
+Value load_file(const std::string& given, const Location& from, std::vector<std::string>& stack,
+                const std::string& format) {
   const std::string path = fs::path(given).lexically_normal().string();
   const std::string key = fs::weakly_canonical(path).string();
   if (std::find(stack.begin(), stack.end(), key) != stack.end())
-    fail(from, fmt::format("'{}' includes itself (through {} files)", path, stack.size()));
+    fail(from, fmt::format("'{}' includes itself", path));
   stack.push_back(key);
-  Value v = load_tree(read_text(path, from), path, stack);
+  Value v = load_tree(read_text(path, from), path, stack, format);
   stack.pop_back();
   return v;
 }
 
-Value load_tree(const std::string& text, const std::string& name, std::vector<std::string>& stack) {
+Value load_tree(const std::string& text, const std::string& name, std::vector<std::string>& stack,
+                const std::string& format) {
   toml::table t;
   try {
     t = toml::parse(text, name);
@@ -157,10 +181,10 @@ Value load_tree(const std::string& text, const std::string& name, std::vector<st
   }
   Value own = convert(t, name);
   own.at = Location{name, 1, 1};
-  const Value* format = own.get("format");
-  if (!format) fail(own.at, fmt::format("missing 'format = \"{}\"'", kFormat));
-  if (format->kind != Value::Kind::string || format->string != kFormat)
-    fail(format->at, fmt::format("'format' must be \"{}\"", kFormat));
+  const Value* declared = own.get("format");
+  if (!declared) fail(own.at, fmt::format("missing 'format = \"{}\"'", format));
+  if (declared->kind != Value::Kind::string || declared->string != format)
+    fail(declared->at, fmt::format("'format' must be \"{}\"", format));
   const fs::path dir = fs::path(name).parent_path();
   resolve_paths(own, dir);
   Value merged;
@@ -169,7 +193,7 @@ Value load_tree(const std::string& text, const std::string& name, std::vector<st
     if (!inc->is_array()) fail(inc->at, "'include' must be a list of file names");
     for (const Value& f : inc->items) {
       if (f.kind != Value::Kind::string) fail(f.at, "an include must be a file name");
-      merge(merged, load_file((dir / f.string).string(), f.at, stack));
+      merge(merged, load_file((dir / f.string).string(), f.at, stack, format));
     }
   }
   Value remove;
@@ -183,21 +207,28 @@ Value load_tree(const std::string& text, const std::string& name, std::vector<st
                                     return kv.first == "format" || kv.first == "include" || kv.first == "remove";
                                   }),
                    own.fields.end());
+  check_entries(own);
   if (has_remove) apply_remove(merged, remove);
   merge(merged, std::move(own));
+  strip_replace(merged);
   return merged;
 }
 
-void flatten(const Value& v, const std::string& prefix, std::vector<Parameter>& out) {
+// every number with its dotted name; the unit from its key's suffix, else its table's key (not an
+// entry's name)
+void flatten(const Value& v, const std::string& prefix, const std::string& unit, std::vector<Parameter>& out) {
   auto join = [&](const std::string& k) { return prefix.empty() ? k : prefix + "." + k; };
   if (v.is_number()) {
-    out.push_back(Parameter{prefix, v.number, unit_from_name(prefix), v.at});
+    out.push_back(Parameter{prefix, v.number, unit, v.at});
   } else if (v.is_table()) {
-    for (const auto& [k, c] : v.fields) flatten(c, join(k), out);
+    for (const auto& [k, c] : v.fields) {
+      const std::string own = unit_from_name(k);
+      flatten(c, join(k), own.empty() ? unit : own, out);
+    }
   } else if (v.is_array()) {
     for (std::size_t i = 0; i < v.items.size(); ++i) {
       const std::string n = v.items[i].entry_name();
-      flatten(v.items[i], join(n.empty() ? std::to_string(i) : n), out);
+      flatten(v.items[i], join(n.empty() ? std::to_string(i) : n), n.empty() ? unit : std::string(), out);
     }
   }
 }
@@ -227,19 +258,19 @@ std::string Value::entry_name() const {
   return n && n->kind == Kind::string ? n->string : std::string();
 }
 
-ScenarioFile ScenarioFile::load(const std::string& path) {
+ScenarioFile ScenarioFile::load(const std::string& path, const std::string& format) {
   ScenarioFile s;
   s.path_ = path;
   std::vector<std::string> stack;
-  s.root_ = load_file(path, Location{}, stack);
+  s.root_ = load_file(path, Location{}, stack, format);
   return s;
 }
 
-ScenarioFile ScenarioFile::parse(const std::string& text, const std::string& name) {
+ScenarioFile ScenarioFile::parse(const std::string& text, const std::string& name, const std::string& format) {
   ScenarioFile s;
   s.path_ = name;
   std::vector<std::string> stack{name};
-  s.root_ = load_tree(text, name, stack);
+  s.root_ = load_tree(text, name, stack, format);
   return s;
 }
 
@@ -318,7 +349,7 @@ void ScenarioFile::set(const std::string& a) {
 
 std::vector<Parameter> ScenarioFile::parameters() const {
   std::vector<Parameter> out;
-  flatten(root_, "", out);
+  flatten(root_, "", "", out);
   return out;
 }
 
@@ -326,21 +357,12 @@ std::string unit_from_name(const std::string& dotted) {
   static const std::pair<const char*, const char*> suffixes[] = {
       {"_deg_s", "deg/s"}, {"_rad_s", "rad/s"}, {"_m_s", "m/s"}, {"_N_s", "N s"}, {"_Nm", "N m"},
       {"_deg", "deg"},     {"_rad", "rad"},     {"_N", "N"},     {"_m", "m"},     {"_s", "s"}};
-  auto of_key = [&](const std::string& key) -> std::string {
-    for (const auto& [s, u] : suffixes) {
-      const std::string suf = s;
-      if (key.size() > suf.size() && key.compare(key.size() - suf.size(), suf.size(), suf) == 0) return u;
-    }
-    return {};
-  };
-  // the last key's suffix, else its table's (initial.joint_angles_deg.knee)
-  const std::size_t last = dotted.rfind('.');
-  std::string u = of_key(dotted.substr(last + 1));
-  if (u.empty() && last != std::string::npos) {
-    const std::size_t before = dotted.rfind('.', last - 1);
-    u = of_key(dotted.substr(before == std::string::npos ? 0 : before + 1, last - (before == std::string::npos ? 0 : before + 1)));
+  const std::string key = dotted.substr(dotted.rfind('.') + 1);
+  for (const auto& [s, u] : suffixes) {
+    const std::string suf = s;
+    if (key.size() > suf.size() && key.compare(key.size() - suf.size(), suf.size(), suf) == 0) return u;
   }
-  return u;
+  return {};
 }
 
 }  // namespace kanegen::simulate

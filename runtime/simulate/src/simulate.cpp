@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -101,8 +102,7 @@ class Run : public EventHandler {
       if (found[i] != 0) set_contact(i, found[i] < 0, t);
     }
     observe(t, false);
-    if (takeoff_now(t)) {
-      takeoff(t);
+    if (takeoff_now(t) && s_.events.stop_at_takeoff) {
       observe(t, true);
       return true;
     }
@@ -117,11 +117,7 @@ class Run : public EventHandler {
       else if (ps_[i].z > 1e-9 && contact_[i]) set_contact(i, false, t);
     }
     observe(t, true);
-    if (takeoff_now(t)) {
-      takeoff(t);
-      return true;
-    }
-    return false;
+    return takeoff_now(t) && s_.events.stop_at_takeoff;
   }
 
   void finish() {
@@ -153,9 +149,11 @@ class Run : public EventHandler {
     rhs_.set_takeoff_earliest(t + s_.events.takeoff_min_time);
   }
 
-  // take-off at t (after the first touchdown, the rule of TakeoffTracker), when it ends the run
+  // take-off at t (after the first touchdown, the rule of TakeoffTracker): recorded the first time
   bool takeoff_now(double t) {
-    return std::isfinite(res_.first_touchdown_s) && tracker_.update(t, any_contact()) && s_.events.stop_at_takeoff;
+    if (res_.taken_off || !std::isfinite(res_.first_touchdown_s) || !tracker_.update(t, any_contact())) return false;
+    takeoff(t);
+    return true;
   }
 
   // element i touched down (on) or lifted off at t: its flag, its anchor (the first touch holds
@@ -196,7 +194,7 @@ class Run : public EventHandler {
           }
           break;
         case MetricSpec::Kind::peak_ratio_pct:
-          if (t <= mt.window + 1e-12) {
+          if (t - res_.first_touchdown_s <= mt.window + 1e-12) {  // from the first touchdown
             std::vector<double>& pk = ratio_peaks_[k];
             pk[0] = std::max(pk[0], yo_[mt.output]);
             for (std::size_t j = 0; j < mt.keys.size(); ++j) pk[j + 1] = std::max(pk[j + 1], yo_[mt.of[j][0]]);
@@ -247,7 +245,11 @@ class Run : public EventHandler {
     m_.abi().outputs(t, y_, y_ + m_.nq(), rhs_.data().udot.data(), rhs_.inputs().data(), s_.p.data(), yo_.data());
     res_.taken_off = true;
     res_.contact_time_s = t - res_.first_touchdown_s;
-    if (!s_.jump.enabled) return;
+    if (!s_.jump.enabled) {
+      res_.jump_height_m = res_.takeoff_com_height_m = res_.takeoff_com_vx = res_.takeoff_com_vy =
+          std::numeric_limits<double>::quiet_NaN();
+      return;
+    }
     const double gabs = std::fabs(s_.p[s_.jump.gravity]);
     res_.takeoff_com_height_m = yo_[s_.jump.com_height];
     res_.takeoff_com_vx = yo_[s_.jump.com_horizontal_velocity];

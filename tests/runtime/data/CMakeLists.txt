@@ -1,11 +1,16 @@
-# tests of the recording readers (runtime/data): small files the tests write, fuzzed copies of
-# them, and the real recordings in KANEGEN_SHARED_DIR/data/real (skipped when absent)
+# tests of runtime/data: the readers (small files the tests write, fuzzed copies of them), the
+# recording format, the processing steps on synthetic data with known answers, and the real
+# recordings in KANEGEN_SHARED_DIR/data/real (skipped when absent)
 add_executable(kanegen_data_test
   channel_table_test.cpp
   trc_test.cpp
   storage_test.cpp
   c3d_test.cpp
   real_data_test.cpp
+  recording_io_test.cpp
+  processing_steps_test.cpp
+  processing_plan_test.cpp
+  real_processing_test.cpp
 )
 target_link_libraries(kanegen_data_test PRIVATE kanegen::data GTest::gtest_main)
 target_compile_definitions(kanegen_data_test PRIVATE

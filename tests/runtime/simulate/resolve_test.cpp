@@ -55,13 +55,21 @@ TEST(ResolveScenario, GeneratorMissingAValue) {
 
 TEST(ResolveScenario, AngleOutsideTheJointsRange) {
   expect_error("[initial.joint_angles_deg]\nknee = 170\n", "range", 4,
-               "initial.joint_angles_deg.knee = 170 deg is outside joint 'knee''s range of motion [0, 135] deg");
+               "initial.joint_angles_deg.knee = 170 deg is outside the range of motion of joint 'knee', [0, 135] deg");
 }
 
 TEST(ResolveScenario, MisspeltKey) {
   expect_error("[ground]\nclamp_smothing_N = 2\n", "typo", 4, "ground: unknown key 'clamp_smothing_N'");
   expect_error("[[metric]]\nname = \"x\"\nkind = \"peak\"\noutput = \"GRFz\"\ntime = \"t\"\n", "typo2", 7,
                "metric 'x': unknown key 'time'");
+}
+
+TEST(ResolveScenario, ColumnsAndMetricsNamedOnce) {
+  expect_error("[output]\ncolumns = [{ name = \"x\", output = \"GRFy\", input = \"ry1\" }]\n", "twosources", 4,
+               "column 'x': give one of output, input or contact");
+  expect_error("[[metric]]\nname = \"steps\"\nkind = \"compression\"\n", "fixed", 3,
+               "metric name 'steps' is a key summary.json always has");
+  expect_error("[[contact]]\nname = \"toe\"\n[[contact]]\nname = \"toe\"\n", "dup", 5, "'toe' appears twice in this file");
 }
 
 TEST(ResolveScenario, UnknownNames) {

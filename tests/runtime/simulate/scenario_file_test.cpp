@@ -168,7 +168,12 @@ TEST(ScenarioFile, ErrorsNameFileLineAndColumn) {
 }
 
 TEST(ScenarioFile, UnitsFromKeySuffixes) {
-  EXPECT_EQ(unit_from_name("initial.joint_angles_deg.knee"), "deg");  // the table's suffix
+  const ScenarioFile s = ScenarioFile::parse("format = \"kanegen.scenario/1\"\n[initial.joint_angles_deg]\nknee = 20\n"
+                                             "[[contact]]\nname = \"heel_m\"\nk1 = 1\n", "u.toml");
+  const std::vector<Parameter> ps = s.parameters();
+  EXPECT_EQ(ps[0].unit, "deg");  // its table's key
+  EXPECT_EQ(ps[1].unit, "");     // an entry's name lends no unit
+  EXPECT_EQ(unit_from_name("initial.joint_angles_deg.knee"), "");
   EXPECT_EQ(unit_from_name("events.t_end_s"), "s");
   EXPECT_EQ(unit_from_name("initial.clearance.toe.height_m"), "m");
   EXPECT_EQ(unit_from_name("x.rate_deg_s"), "deg/s");

@@ -59,16 +59,20 @@ struct Value {
 struct Parameter {
   std::string name;   // dotted name
   double value = 0;
-  std::string unit;   // from the key's suffix or the schema (docs/scenario-format.md), may be empty
+  std::string unit;   // from its key's suffix, else its table's key's (_s, _m, _deg, ...), may be empty
   Location at;
 };
 
+inline const std::string kScenarioFormat = "kanegen.scenario/1";
+
 class ScenarioFile {
  public:
-  // read `path` and its includes; throws ScenarioError
-  static ScenarioFile load(const std::string& path);
+  // read `path` and its includes; throws ScenarioError. `format`: what every file must declare
+  // (other file kinds built the same way, e.g. match files, name theirs)
+  static ScenarioFile load(const std::string& path, const std::string& format = kScenarioFormat);
   // the same from text (`name` in messages; includes relative to the current directory)
-  static ScenarioFile parse(const std::string& text, const std::string& name);
+  static ScenarioFile parse(const std::string& text, const std::string& name,
+                            const std::string& format = kScenarioFormat);
 
   const Value& root() const { return root_; }
   const std::string& path() const { return path_; }
@@ -88,8 +92,8 @@ class ScenarioFile {
   std::string path_;
 };
 
-// the unit of a dotted name from its last key (suffixes _s, _m, _N, _deg, _rad, _m_s, _deg_s, ...),
-// or empty
+// the unit a key's suffix names (_s, _m, _N, _deg, _rad, _m_s, _deg_s, ...; of the last key of a
+// dotted name), or empty
 std::string unit_from_name(const std::string& dotted);
 
 }  // namespace kanegen::simulate

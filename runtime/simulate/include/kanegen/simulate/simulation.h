@@ -88,6 +88,7 @@ struct PassiveElement {
 // that one contact element clears another by a height, the body placed on the ground, and the
 // root speeds solved for a whole-body CoM velocity
 struct InitialSpec {
+  Location at;                     // the [initial] table, for messages
   std::vector<std::pair<int, double>> q, u;                   // model index, value
   std::vector<std::pair<int, double>> joint_angle, joint_rate;  // joint index, anatomical rad, rad/s
   int ground_element = -1;         // element placed at ground_height (-1: no placement)

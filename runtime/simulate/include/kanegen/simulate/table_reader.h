@@ -1,5 +1,6 @@
-// kanegen simulate (internal): reading a table of the scenario tree with locations; unknown keys
-// are errors, so a misspelt key never passes silently.
+// kanegen simulate: reading a table of a scenario (or match) file's tree with locations; unknown
+// keys are errors, so a misspelt key never passes silently. Every error is a ScenarioError
+// "file:line:col: what".
 #pragma once
 
 #include <initializer_list>
