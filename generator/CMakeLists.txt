@@ -31,7 +31,9 @@ add_executable(kanegen
   cli/cmd_import.cpp
   cli/cmd_compare.cpp
   cli/cmd_run.cpp
+  cli/cmd_match.cpp
+  cli/cmd_synthesize.cpp
 )
-target_link_libraries(kanegen PRIVATE kanegen::jit kanegen::signal kanegen::simulate CLI11::CLI11 fmt::fmt
+target_link_libraries(kanegen PRIVATE kanegen::jit kanegen::signal kanegen::simulate kanegen::match CLI11::CLI11 fmt::fmt
   nlohmann_json::nlohmann_json)
 install(TARGETS kanegen)

@@ -11,5 +11,7 @@ void add_eval_command(CLI::App& app);
 void add_import_command(CLI::App& app);
 void add_compare_command(CLI::App& app);
 void add_run_command(CLI::App& app);
+void add_match_command(CLI::App& app);
+void add_synthesize_command(CLI::App& app);
 
 }  // namespace kanegen::cli

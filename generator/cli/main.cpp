@@ -17,6 +17,8 @@ int main(int argc, char** argv) {
   kanegen::cli::add_generate_command(app);
   kanegen::cli::add_simulate_command(app);
   kanegen::cli::add_run_command(app);
+  kanegen::cli::add_match_command(app);
+  kanegen::cli::add_synthesize_command(app);
   kanegen::cli::add_eval_command(app);
   kanegen::cli::add_import_command(app);
   kanegen::cli::add_compare_command(app);

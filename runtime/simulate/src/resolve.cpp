@@ -500,11 +500,11 @@ class Resolver {
     if (!cols.is_array()) fail(cols.at, "output.columns must be a list of { name, output | input | contact }");
     for (const Value& c : cols.items) {
       Table ct(c, "output column");
-      ct.only({"name", "output", "input", "contact", "quantity"});
+      ct.only({"name", "output", "input", "contact", "quantity", "joint"});
       ColumnSpec col;
       col.name = ct.string("name");
-      if (ct.has("output") + ct.has("input") + ct.has("contact") != 1)
-        fail(c.at, fmt::format("column '{}': give one of output, input or contact", col.name));
+      if (ct.has("output") + ct.has("input") + ct.has("contact") + ct.has("joint") != 1)
+        fail(c.at, fmt::format("column '{}': give one of output, input, contact or joint", col.name));
       if (ct.has("quantity") && !ct.has("contact")) ct.error("quantity", "quantity goes with contact");
       if (ct.has("output")) {
         col.source = ColumnSpec::Source::output;
@@ -512,6 +512,9 @@ class Resolver {
       } else if (ct.has("input")) {
         col.source = ColumnSpec::Source::input;
         col.index = input(ct.string("input"), ct.need("input").at);
+      } else if (ct.has("joint")) {
+        col.source = ColumnSpec::Source::joint;
+        col.index = joint(ct.string("joint"), ct.need("joint").at);
       } else if (ct.has("contact")) {
         col.index = contact(ct.string("contact"), ct.need("contact").at);
         const std::string q = ct.string("quantity");
@@ -519,7 +522,7 @@ class Resolver {
         else if (q == "slip") col.source = ColumnSpec::Source::slip;
         else ct.error("quantity", "quantity must be \"compression\" or \"slip\"");
       } else {
-        fail(c.at, fmt::format("column '{}': give output, input or contact", col.name));
+        fail(c.at, fmt::format("column '{}': give output, input, contact or joint", col.name));
       }
       for (const ColumnSpec& o : s_.columns)
         if (o.name == col.name) fail(c.at, fmt::format("column '{}' appears twice", col.name));

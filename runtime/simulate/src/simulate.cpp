@@ -226,6 +226,11 @@ class Run : public EventHandler {
         case ColumnSpec::Source::input: row_[c++] = rhs_.inputs()[col.index]; break;
         case ColumnSpec::Source::compression: row_[c++] = std::max(0.0, -ps_[col.index].z); break;
         case ColumnSpec::Source::slip: row_[c++] = slip_[col.index]; break;
+        case ColumnSpec::Source::joint: {
+          const JointSpec& j = s_.joints[col.index];
+          row_[c++] = j.sign * y_[j.q] + j.offset;
+          break;
+        }
       }
     }
     if (s_.actuator_columns)

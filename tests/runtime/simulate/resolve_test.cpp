@@ -66,7 +66,7 @@ TEST(ResolveScenario, MisspeltKey) {
 
 TEST(ResolveScenario, ColumnsAndMetricsNamedOnce) {
   expect_error("[output]\ncolumns = [{ name = \"x\", output = \"GRFy\", input = \"ry1\" }]\n", "twosources", 4,
-               "column 'x': give one of output, input or contact");
+               "column 'x': give one of output, input, contact or joint");
   expect_error("[[metric]]\nname = \"steps\"\nkind = \"compression\"\n", "fixed", 3,
                "metric name 'steps' is a key summary.json always has");
   expect_error("[[contact]]\nname = \"toe\"\n[[contact]]\nname = \"toe\"\n", "dup", 5, "'toe' appears twice in this file");

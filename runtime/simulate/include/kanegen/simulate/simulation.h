@@ -138,9 +138,11 @@ struct JumpSpec {
 
 // a time-series column
 struct ColumnSpec {
-  enum class Source { output, input, compression, slip } source = Source::output;
+  // a model output, a model input, a contact element's compression or slip, or a joint's
+  // anatomical angle (sign q + offset, rad)
+  enum class Source { output, input, compression, slip, joint } source = Source::output;
   std::string name;
-  int index = -1;  // output, input or contact element
+  int index = -1;  // output, input, contact element or joint
 };
 
 // a summary metric

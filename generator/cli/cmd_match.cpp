@@ -1,0 +1,116 @@
+// kanegen match MATCH.toml -o OUTDIR [--budget N] [--seed S] [--islands K] [--resume] [--quiet]
+// kanegen score MATCH.toml [--set name=value ...]
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "commands.h"
+#include "jit.h"
+#include "kanegen/fit/match_output.h"
+#include "kanegen/fit/objective.h"
+#include "kanegen/fit/score_json.h"
+
+namespace kanegen::cli {
+namespace {
+
+// the match file read, its scenario's model generated and loaded
+struct LoadedMatch {
+  RunnableModel model;
+  std::unique_ptr<fit::Objective> objective;
+};
+
+LoadedMatch load(const std::string& path, const std::vector<std::string>& sets, const std::vector<std::string>& match_sets) {
+  fit::MatchSpec spec = fit::load_match(path, match_sets);
+  spec.sets.insert(spec.sets.end(), sets.begin(), sets.end());
+  LoadedMatch m;
+  simulate::ScenarioFile scenario = simulate::ScenarioFile::load(spec.scenario);
+  m.model = load_runnable_model(simulate::scenario_model(scenario).file);
+  m.objective = std::make_unique<fit::Objective>(std::move(spec), *m.model.model);
+  return m;
+}
+
+// the best point's largest score components, for the progress line
+std::string largest_components(const fit::Objective& o, const std::vector<double>& x) {
+  const fit::TrialEvaluation e = o.evaluate(x, 0);
+  if (e.failed) return "failed: " + e.error;
+  std::vector<std::pair<double, std::string>> parts;
+  for (const fit::ComponentValue& c : e.score.root.of) parts.emplace_back(c.value, c.name);
+  std::sort(parts.rbegin(), parts.rend());
+  std::string s;
+  for (std::size_t i = 0; i < std::min<std::size_t>(3, parts.size()); ++i)
+    s += fmt::format("{}{} {:.2f}", i ? ", " : "", parts[i].second, parts[i].first);
+  if (e.score.penalty > 0) s += fmt::format("; penalties {:.2f}", e.score.penalty);
+  return s;
+}
+
+}  // namespace
+
+void add_match_command(CLI::App& app) {
+  struct Opts {
+    std::string match, out;
+    long budget = 0;
+    long seed = -1, islands = 0;
+    bool resume = false, quiet = false;
+    std::vector<std::string> sets, match_sets;
+  };
+  auto o = std::make_shared<Opts>();
+  CLI::App* cmd = app.add_subcommand("match", "fit a scenario to recordings (docs/match-format.md)");
+  cmd->add_option("MATCH", o->match, "match file (.toml)")->required();
+  cmd->add_option("-o,--out", o->out, "output folder (score.json, best.toml, convergence.csv, per trial)")->required();
+  cmd->add_option("--budget", o->budget, "simulations (default: the match file's)");
+  cmd->add_option("--seed", o->seed, "seed (default: the match file's)");
+  cmd->add_option("--islands", o->islands, "islands (default: the match file's)");
+  cmd->add_flag("--resume", o->resume, "continue from OUTDIR/checkpoint.bin");
+  cmd->add_flag("--quiet", o->quiet, "no progress lines");
+  cmd->add_option("--set", o->sets, "name=value: a number of the scenario")->take_all();
+  cmd->add_option("--match-set", o->match_sets,
+                  "name=value: a value of the match file (e.g. trial.NAME.recording=DIR, optimiser.population=20)")
+      ->take_all();
+  cmd->callback([o]() {
+    LoadedMatch m = load(o->match, o->sets, o->match_sets);
+    fit::OptimiserSpec os = m.objective->spec().optimiser;
+    if (o->budget > 0) os.budget = o->budget;
+    if (o->seed >= 0) os.seed = static_cast<unsigned>(o->seed);
+    if (o->islands > 0) os.islands = static_cast<unsigned>(o->islands);
+    std::filesystem::create_directories(o->out);
+    const fit::Objective& obj = *m.objective;
+    auto report = [&](const fit::RoundReport& r) {
+      if (o->quiet) return;
+      fmt::print("round {:4}: {:6} simulations, best {:.4f} ({}), {:.1f} simulations/s, ETA {:.0f} s\n", r.round,
+                 r.evaluations, r.best, largest_components(obj, r.best_x), r.evaluations_per_s, r.eta_s);
+      std::fflush(stdout);
+    };
+    auto runner = fit::thread_runner();
+    const fit::OptimiserResult r =
+        fit::optimise(obj.problem(), os, o->out + "/checkpoint.bin", o->resume, *runner, report);
+    fit::write_match_outputs(obj, r, o->out);
+    fmt::print("{}: best score {:.4f} after {} simulations ({} failed) in {} rounds; wrote {}/score.json, best.toml\n",
+               o->match, r.best, r.evaluations, obj.failures(), r.rounds, o->out);
+  });
+
+  auto s = std::make_shared<Opts>();
+  CLI::App* sc = app.add_subcommand("score", "score one simulation of a match's scenario against its recordings, as JSON");
+  sc->add_option("MATCH", s->match, "match file (.toml)")->required();
+  sc->add_option("--set", s->sets, "name=value: a number of the scenario")->take_all();
+  sc->add_option("--match-set", s->match_sets, "name=value: a value of the match file")->take_all();
+  sc->callback([s]() {
+    LoadedMatch m = load(s->match, s->sets, s->match_sets);
+    const fit::Objective& obj = *m.objective;
+    nlohmann::ordered_json j;
+    const std::vector<double> x = obj.problem().start;
+    for (std::size_t k = 0; k < obj.spec().trials.size(); ++k) {
+      const fit::TrialEvaluation e = obj.evaluate(x, k);
+      nlohmann::ordered_json t = e.failed ? nlohmann::ordered_json{{"total", e.score.total}, {"error", e.error}}
+                                          : fit::to_json(e.score);
+      t["fitted"] = e.fitted;
+      j[e.trial] = t;
+    }
+    fmt::print("{}\n", j.dump(2));
+  });
+}
+
+}  // namespace kanegen::cli

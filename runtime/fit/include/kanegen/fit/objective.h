@@ -1,0 +1,77 @@
+// kanegen fit: the objective of a match: a decision vector -> the scenario of each trial with the
+// varied numbers set -> its simulation -> the comparison with the trial's recording -> the score
+// (score.h). Fitted trials are averaged; held-out trials are scored with the same shared values.
+#pragma once
+
+#include <atomic>
+#include <map>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "kanegen/data/quintic_spline.h"
+#include "kanegen/data/recording.h"
+#include "kanegen/fit/match_file.h"
+#include "kanegen/fit/optimiser.h"
+#include "kanegen/fit/score.h"
+#include "kanegen/model.h"
+#include "kanegen/simulate/simulation.h"
+
+namespace kanegen::fit {
+
+// a trial's recording, ready to compare: splines of its compared channels, its scalars
+struct TrialData {
+  TrialSpec spec;
+  data::Recording recording;
+  double t0 = 0;     // recording time of the simulation's t = 0 (MatchSpec::time_zero_event)
+  double t_end = 0;  // recording time the comparison ends (time_end_event, else the recording's end)
+  std::vector<std::shared_ptr<const data::QuinticSpline>> splines;  // (channels), recorded * scale + offset
+  std::map<std::string, double> scalars;
+};
+
+// one trial simulated and scored
+struct TrialEvaluation {
+  std::string trial;
+  bool fitted = true;
+  bool failed = false;  // the simulation threw, or the score is not finite
+  std::string error;
+  Breakdown score;
+  simulate::SimulationResult result;
+  Comparison comparison;
+};
+
+class Objective {
+ public:
+  // reads the trials' recordings and the score; model: the scenario's model (outlives this)
+  Objective(MatchSpec spec, const Model& model);
+
+  const MatchSpec& spec() const { return spec_; }
+  // the search space: shared parameters, then each fitted trial's per-trial ones; log-scale
+  // parameters as log(value)
+  std::size_t dimension() const { return lower_.size(); }
+  Problem problem() const;
+  // the varied numbers' (dotted name, value) of trial k at x (k indexes spec().trials)
+  std::vector<std::pair<std::string, double>> values(const std::vector<double>& x, std::size_t trial) const;
+  simulate::ScenarioFile scenario(const std::vector<double>& x, std::size_t trial) const;
+  // simulate and score trial k; never throws (a failure is recorded in the result)
+  TrialEvaluation evaluate(const std::vector<double>& x, std::size_t trial) const;
+  // the mean score of the fitted trials (kFailedScore for a failed one)
+  double fitness(const std::vector<double>& x) const;
+  long failures() const { return failures_->load(); }
+
+  static constexpr double kFailedScore = 1000.0;  // a simulation that fails scores this (in %)
+
+ private:
+  Comparison compare(const simulate::SimulationResult& r, const TrialData& d) const;
+  MatchSpec spec_;
+  const Model& model_;
+  simulate::ScenarioFile base_;  // the scenario with the match's sets
+  ScoreDefinition score_;
+  std::vector<TrialData> trials_;
+  std::vector<double> lower_, upper_, start_;
+  std::vector<int> slot_;  // per parameter: its first index in x (per-trial ones: + fitted trial index)
+  std::shared_ptr<std::atomic<long>> failures_ = std::make_shared<std::atomic<long>>(0);
+};
+
+}  // namespace kanegen::fit

@@ -1,0 +1,48 @@
+// kanegen fit: a Problem (optimiser.h) as a pagmo user-defined problem. It serialises as the key the
+// problem is registered under, so that a checkpoint's populations reattach to the problem of the
+// resumed run.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <utility>
+
+#include <pagmo/problem.hpp>
+#include <pagmo/s11n.hpp>
+#include <pagmo/types.hpp>
+
+#include "kanegen/fit/optimiser.h"
+
+namespace kanegen::fit {
+
+void register_problem(const std::string& key, std::shared_ptr<const Problem> p);
+std::shared_ptr<const Problem> registered_problem(const std::string& key);  // throws when absent
+
+// evolve one serialised island (algorithm, population) by `generations` evolve calls; the MPI
+// workers and the thread runner both call it
+std::string evolve_island(const std::string& island, unsigned generations);
+
+struct PagmoProblem {
+  std::string key;
+  std::shared_ptr<const Problem> p;
+  PagmoProblem() = default;
+  explicit PagmoProblem(std::string k) : key(std::move(k)), p(registered_problem(key)) {}
+  pagmo::vector_double fitness(const pagmo::vector_double& x) const { return {p->fitness(x)}; }
+  std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const { return {p->lower, p->upper}; }
+  pagmo::thread_safety get_thread_safety() const { return pagmo::thread_safety::constant; }
+  std::string get_name() const { return p ? p->name : key; }
+  template <typename Archive>
+  void save(Archive& ar, unsigned) const {
+    ar << key;
+  }
+  template <typename Archive>
+  void load(Archive& ar, unsigned) {
+    ar >> key;
+    p = registered_problem(key);
+  }
+  BOOST_SERIALIZATION_SPLIT_MEMBER()
+};
+
+}  // namespace kanegen::fit
+
+PAGMO_S11N_PROBLEM_EXPORT_KEY(kanegen::fit::PagmoProblem)

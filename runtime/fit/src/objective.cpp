@@ -1,0 +1,181 @@
+// kanegen fit: the objective of a match (objective.h)
+#include "kanegen/fit/objective.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "kanegen/data/recording_io.h"
+#include "kanegen/fit/score_file.h"
+
+namespace kanegen::fit {
+namespace {
+
+// value of a parameter from its search coordinate, and back
+double value_of(const ParameterSpec& p, double x) { return p.log ? std::exp(x) : x; }
+double coordinate_of(const ParameterSpec& p, double v) { return p.log ? std::log(v) : v; }
+
+TrialData load_trial(const TrialSpec& t, const MatchSpec& m) {
+  TrialData d;
+  d.spec = t;
+  d.recording = data::read_recording(t.recording);
+  d.t0 = d.recording.event(m.time_zero_event);
+  d.t_end = HUGE_VAL;
+  for (const ChannelSpec& c : m.channels) {
+    const data::RecordingChannel& rc = d.recording.channel(c.recorded);
+    std::vector<double> tt, vv;
+    for (std::size_t k = 0; k < rc.t.size(); ++k)
+      if (std::isfinite(rc.v[k])) {
+        tt.push_back(rc.t[k]);
+        vv.push_back(rc.v[k] * c.scale + c.offset);
+      }
+    d.splines.push_back(std::make_shared<data::QuinticSpline>(tt, vv));
+    d.t_end = std::min(d.t_end, d.splines.back()->t_last());
+  }
+  if (!m.time_end_event.empty()) d.t_end = std::min(d.t_end, d.recording.event(m.time_end_event));
+  for (const ScalarSpec& s : m.scalars)
+    d.scalars[s.name] = s.from_events ? d.recording.event(s.event_to) - d.recording.event(s.event_from) : s.value;
+  return d;
+}
+
+// the simulation's scalars a score may read: contact time, jump height, flights, and every metric
+// (a keyed one as name.key)
+std::map<std::string, double> simulated_scalars(const simulate::SimulationResult& r) {
+  std::map<std::string, double> s;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  s["contact_time_s"] = r.taken_off ? r.contact_time_s : r.t_final - (std::isfinite(r.first_touchdown_s) ? r.first_touchdown_s : 0);
+  s["jump_height_m"] = r.taken_off ? r.jump_height_m : nan;
+  s["flight_time_before_min_s"] = r.flight_time_before_min_s;
+  s["flights_before_min"] = r.flights_before_min;
+  s["takeoff_com_height_m"] = r.takeoff_com_height_m;
+  for (const auto& m : r.metrics) {
+    if (m.keys.empty()) s[m.name] = m.values[0];
+    for (std::size_t k = 0; k < m.keys.size(); ++k) s[m.name + "." + m.keys[k]] = m.values[k];
+  }
+  return s;
+}
+
+}  // namespace
+
+Objective::Objective(MatchSpec spec, const Model& model) : spec_(std::move(spec)), model_(model) {
+  base_ = simulate::ScenarioFile::load(spec_.scenario);
+  for (const std::string& a : spec_.sets) base_.set(a);
+  score_ = read_score(spec_.score);
+  for (const TrialSpec& t : spec_.trials) trials_.push_back(load_trial(t, spec_));
+  const long fitted = std::count_if(spec_.trials.begin(), spec_.trials.end(), [](const TrialSpec& t) { return t.fitted; });
+  for (const ParameterSpec& p : spec_.parameters) {
+    slot_.push_back(static_cast<int>(lower_.size()));
+    for (long k = 0; k < (p.per_trial ? fitted : 1); ++k) {
+      lower_.push_back(coordinate_of(p, p.lower));
+      upper_.push_back(coordinate_of(p, p.upper));
+      start_.push_back(coordinate_of(p, std::clamp(p.start, p.lower, p.upper)));
+    }
+  }
+}
+
+std::vector<std::pair<std::string, double>> Objective::values(const std::vector<double>& x, std::size_t trial) const {
+  // the trial's place among the fitted ones picks its per-trial values; a held-out trial keeps the
+  // scenario's own per-trial values
+  long fitted_index = -1;
+  for (std::size_t k = 0; k <= trial; ++k)
+    if (spec_.trials[k].fitted) ++fitted_index;
+  const bool fitted = spec_.trials[trial].fitted;
+  std::vector<std::pair<std::string, double>> out;
+  for (std::size_t i = 0; i < spec_.parameters.size(); ++i) {
+    const ParameterSpec& p = spec_.parameters[i];
+    if (p.per_trial && !fitted) continue;
+    const std::size_t at = slot_[i] + (p.per_trial ? fitted_index : 0);
+    out.emplace_back(p.name, value_of(p, x.at(at)));
+  }
+  return out;
+}
+
+simulate::ScenarioFile Objective::scenario(const std::vector<double>& x, std::size_t trial) const {
+  simulate::ScenarioFile f = base_;
+  for (const std::string& a : spec_.trials[trial].sets) f.set(a);
+  for (const auto& [name, v] : values(x, trial)) f.set_number(name, v);
+  return f;
+}
+
+Comparison Objective::compare(const simulate::SimulationResult& r, const TrialData& d) const {
+  Comparison c;
+  const std::size_t it = 0;  // time_s is the first column
+  for (std::size_t k = 0; k < spec_.channels.size(); ++k) {
+    const ChannelSpec& ch = spec_.channels[k];
+    const auto col = std::find(r.columns.begin(), r.columns.end(), ch.simulated);
+    if (col == r.columns.end()) throw std::runtime_error(fmt::format("channel '{}': the simulation has no column '{}'", ch.name, ch.simulated));
+    const std::size_t ic = static_cast<std::size_t>(col - r.columns.begin());
+    Series sim, rec;
+    const data::QuinticSpline& sp = *d.splines[k];
+    for (const auto& row : r.rows) {
+      const double tr = row[it] + d.t0;
+      if (tr < sp.t_first() || tr > d.t_end) continue;
+      sim.t.push_back(row[it]);
+      sim.v.push_back(row[ic]);
+      rec.t.push_back(row[it]);
+      rec.v.push_back(sp(tr));
+    }
+    c.channels[ch.name] = {std::move(sim), std::move(rec)};
+  }
+  c.simulated_scalars = simulated_scalars(r);
+  c.recorded_scalars = d.scalars;
+  for (std::size_t ic = 1; ic < r.columns.size(); ++ic) {
+    Series s;
+    for (const auto& row : r.rows) {
+      s.t.push_back(row[it]);
+      s.v.push_back(row[ic]);
+    }
+    c.simulated_only[r.columns[ic]] = std::move(s);
+  }
+  return c;
+}
+
+TrialEvaluation Objective::evaluate(const std::vector<double>& x, std::size_t trial) const {
+  TrialEvaluation e;
+  e.trial = spec_.trials[trial].name;
+  e.fitted = spec_.trials[trial].fitted;
+  try {
+    const simulate::ScenarioFile f = scenario(x, trial);
+    const simulate::Simulation sim = simulate::resolve_simulation(f, model_);
+    e.result = simulate::simulate(sim, simulate::initial_state(sim));
+    e.comparison = compare(e.result, trials_[trial]);
+    e.score = fit::evaluate(score_, e.comparison);
+    if (!std::isfinite(e.score.total)) {
+      e.failed = true;
+      e.error = "the score is not finite";
+    }
+  } catch (const std::exception& ex) {
+    e.failed = true;
+    e.error = ex.what();
+  }
+  if (e.failed) {
+    e.score.total = kFailedScore;
+    ++*failures_;
+  }
+  return e;
+}
+
+double Objective::fitness(const std::vector<double>& x) const {
+  double sum = 0;
+  int n = 0;
+  for (std::size_t k = 0; k < spec_.trials.size(); ++k)
+    if (spec_.trials[k].fitted) {
+      sum += evaluate(x, k).score.total;
+      ++n;
+    }
+  return sum / n;
+}
+
+Problem Objective::problem() const {
+  Problem p;
+  p.lower = lower_;
+  p.upper = upper_;
+  p.start = start_;
+  p.name = "kanegen match " + spec_.file;
+  p.fitness = [this](const std::vector<double>& x) { return fitness(x); };
+  return p;
+}
+
+}  // namespace kanegen::fit

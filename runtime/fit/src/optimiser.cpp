@@ -1,0 +1,325 @@
+// kanegen fit: lockstep island rounds over pagmo 2 algorithms (optimiser.h). pagmo's archipelago
+// migrates asynchronously while islands evolve, so its results depend on thread timing; here every
+// island evolves one round on its own, then the ring migration is done between rounds, in island
+// order, and the whole state is serialised (pagmo's Boost serialisation) for the checkpoint.
+#include "kanegen/fit/optimiser.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <mutex>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include <boost/archive/binary_iarchive.hpp>
+#include <boost/archive/binary_oarchive.hpp>
+#include <boost/serialization/string.hpp>
+#include <boost/serialization/vector.hpp>
+#include <fmt/format.h>
+#include <pagmo/algorithm.hpp>
+#include <pagmo/algorithms/cmaes.hpp>
+#include <pagmo/algorithms/compass_search.hpp>
+#include <pagmo/algorithms/de1220.hpp>
+#include <pagmo/algorithms/pso_gen.hpp>
+#include <pagmo/algorithms/sade.hpp>
+#include <pagmo/algorithms/sga.hpp>
+#include <pagmo/algorithms/simulated_annealing.hpp>
+#include <pagmo/population.hpp>
+#include <pagmo/problem.hpp>
+#include <pagmo/s11n.hpp>
+#include <pagmo/utils/generic.hpp>
+
+#include "kanegen/atomic_file.h"
+#include "kanegen/fit/pagmo_problem.h"
+
+PAGMO_S11N_PROBLEM_IMPLEMENT(kanegen::fit::PagmoProblem)
+
+namespace kanegen::fit {
+namespace {
+
+// ---- the problems a checkpoint names, by key -----------------------------------------------
+std::mutex registry_mutex;
+std::map<std::string, std::shared_ptr<const Problem>>& registry() {
+  static std::map<std::string, std::shared_ptr<const Problem>> r;
+  return r;
+}
+
+}  // namespace
+
+std::shared_ptr<const Problem> registered_problem(const std::string& key) {
+  std::lock_guard<std::mutex> lock(registry_mutex);
+  const auto it = registry().find(key);
+  if (it == registry().end()) throw std::runtime_error(fmt::format("no problem registered as '{}'", key));
+  return it->second;
+}
+
+void register_problem(const std::string& key, std::shared_ptr<const Problem> p) {
+  std::lock_guard<std::mutex> lock(registry_mutex);
+  registry()[key] = std::move(p);
+}
+
+namespace {
+
+// ---- islands as text: (algorithm, population) ------------------------------------------------
+std::string pack(const pagmo::algorithm& a, const pagmo::population& p) {
+  std::ostringstream os;
+  {
+    boost::archive::binary_oarchive ar(os);
+    ar << a << p;
+  }
+  return os.str();
+}
+
+void unpack(const std::string& s, pagmo::algorithm& a, pagmo::population& p) {
+  std::istringstream is(s);
+  boost::archive::binary_iarchive ar(is);
+  ar >> a >> p;
+}
+
+class ThreadRunner : public IslandRunner {
+ public:
+  std::vector<std::string> evolve(const std::vector<std::string>& islands, unsigned generations) override {
+    std::vector<std::string> out(islands.size());
+    std::vector<std::exception_ptr> errors(islands.size());
+    std::vector<std::thread> threads;
+    for (std::size_t i = 0; i < islands.size(); ++i)
+      threads.emplace_back([&, i] {
+        try {
+          out[i] = evolve_island(islands[i], generations);
+        } catch (...) {
+          errors[i] = std::current_exception();
+        }
+      });
+    for (auto& t : threads) t.join();
+    for (const auto& e : errors)
+      if (e) std::rethrow_exception(e);
+    return out;
+  }
+};
+
+// the algorithm of an island: pagmo's, one round's generations per evolve call, state kept between
+// calls where pagmo offers it (memory = true)
+pagmo::algorithm make_algorithm(const OptimiserSpec& o, unsigned seed, std::size_t dim) {
+  const unsigned g = o.generations_per_round;
+  if (o.algorithm == "cmaes") return pagmo::algorithm{pagmo::cmaes(g, -1, -1, -1, -1, 0.3, 0.0, 0.0, true, true, seed)};
+  if (o.algorithm == "sga")
+    return pagmo::algorithm{pagmo::sga(g, .90, 1., 0.02, 1., 2u, "exponential", "polynomial", "tournament", seed)};
+  if (o.algorithm == "sade") return pagmo::algorithm{pagmo::sade(g, 2u, 1u, 0.0, 0.0, true, seed)};
+  if (o.algorithm == "de1220")
+    return pagmo::algorithm{pagmo::de1220(g, pagmo::de1220_statics<void>::allowed_variants, 1u, 0.0, 0.0, true, seed)};
+  if (o.algorithm == "pso_gen")
+    return pagmo::algorithm{pagmo::pso_gen(g, 0.7298, 2.05, 2.05, 0.5, 5u, 2u, 4u, true, seed)};
+  if (o.algorithm == "simulated_annealing") {
+    // one round: about one population's worth of simulations (Corana's bins of the dimension)
+    const unsigned bin = std::max(1u, static_cast<unsigned>(o.population * g / std::max<std::size_t>(1, dim)));
+    return pagmo::algorithm{pagmo::simulated_annealing(10., .1, 1u, 1u, bin, 1., seed)};
+  }
+  throw std::invalid_argument("unknown algorithm " + o.algorithm);
+}
+
+struct State {
+  unsigned round = 0;
+  double best = std::numeric_limits<double>::infinity();
+  std::vector<double> best_x;
+  std::vector<unsigned> stale;      // rounds since each island's champion improved
+  std::vector<double> island_best;  // each island's champion at the last round
+  std::vector<std::string> islands;
+  std::vector<RoundReport> convergence;
+};
+
+std::string pack_state(const State& s) {
+  std::ostringstream os;
+  {
+    boost::archive::binary_oarchive ar(os);
+    std::vector<unsigned> rounds;
+    std::vector<long> evals;
+    std::vector<double> bests, walls;
+    std::vector<std::vector<double>> xs;
+    for (const RoundReport& r : s.convergence) {
+      rounds.push_back(r.round);
+      evals.push_back(r.evaluations);
+      bests.push_back(r.best);
+      walls.push_back(r.wall_s);
+      xs.push_back(r.best_x);
+    }
+    ar << s.round << s.best << s.best_x << s.stale << s.island_best << s.islands << rounds << evals << bests << walls << xs;
+  }
+  return os.str();
+}
+
+State unpack_state(const std::string& text) {
+  State s;
+  std::istringstream is(text);
+  boost::archive::binary_iarchive ar(is);
+  std::vector<unsigned> rounds;
+  std::vector<long> evals;
+  std::vector<double> bests, walls;
+  std::vector<std::vector<double>> xs;
+  ar >> s.round >> s.best >> s.best_x >> s.stale >> s.island_best >> s.islands >> rounds >> evals >> bests >> walls >> xs;
+  for (std::size_t k = 0; k < rounds.size(); ++k)
+    s.convergence.push_back(RoundReport{rounds[k], evals[k], bests[k], xs[k], walls[k], 0, 0});
+  return s;
+}
+
+std::string read_all(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw std::runtime_error(fmt::format("{}: cannot read the checkpoint", path));
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+// the first islands: populations seeded from the seed and the island's index, the first
+// individual of island 0 the start point; created in parallel (each one population's simulations)
+std::vector<std::string> first_islands(const std::string& key, const Problem& p, const OptimiserSpec& o,
+                                       const std::vector<double>& start) {
+  std::vector<std::string> out(o.islands);
+  std::vector<std::exception_ptr> errors(o.islands);
+  std::vector<std::thread> threads;
+  for (unsigned i = 0; i < o.islands; ++i)
+    threads.emplace_back([&, i] {
+      try {
+        const pagmo::problem prob{PagmoProblem{key}};
+        const unsigned seed = o.seed * 1000u + i;
+        pagmo::population pop(prob, 0u, seed + 500u);
+        pagmo::detail::random_engine_type rng(seed + 250u);
+        if (i == 0) pop.push_back(start);
+        while (pop.size() < o.population) pop.push_back(pagmo::random_decision_vector(prob, rng));
+        out[i] = pack(make_algorithm(o, seed, p.lower.size()), pop);
+      } catch (...) {
+        errors[i] = std::current_exception();
+      }
+    });
+  for (auto& t : threads) t.join();
+  for (const auto& e : errors)
+    if (e) std::rethrow_exception(e);
+  return out;
+}
+
+long evaluations_of(const std::vector<std::string>& islands) {
+  long n = 0;
+  for (const std::string& s : islands) {
+    pagmo::algorithm a;
+    pagmo::population p;
+    unpack(s, a, p);
+    n += static_cast<long>(p.get_problem().get_fevals());
+  }
+  return n;
+}
+
+// ring migration in island order: island i's champion replaces island i+1's worst when better;
+// islands stale for restart_after rounds are re-drawn around nothing but their champion
+void between_rounds(State& st, const OptimiserSpec& o) {
+  const std::size_t n = st.islands.size();
+  std::vector<pagmo::algorithm> algos(n);
+  std::vector<pagmo::population> pops(n);
+  for (std::size_t i = 0; i < n; ++i) unpack(st.islands[i], algos[i], pops[i]);
+  std::vector<std::pair<std::vector<double>, std::vector<double>>> champions;
+  for (const auto& p : pops) champions.emplace_back(p.champion_x(), p.champion_f());
+  if (n > 1)
+    for (std::size_t i = 0; i < n; ++i) {
+      pagmo::population& to = pops[(i + 1) % n];
+      const auto w = to.worst_idx();
+      if (champions[i].second[0] < to.get_f()[w][0]) to.set_xf(w, champions[i].first, champions[i].second);
+    }
+  st.stale.resize(n, 0);
+  st.island_best.resize(n, std::numeric_limits<double>::infinity());
+  for (std::size_t i = 0; i < n; ++i) {
+    const double b = pops[i].champion_f()[0];
+    st.stale[i] = b < st.island_best[i] ? 0 : st.stale[i] + 1;
+    st.island_best[i] = std::min(st.island_best[i], b);
+    if (o.restart_after > 0 && st.stale[i] >= o.restart_after) {
+      // restart: a fresh population (drawn from the population's own generator) around nothing
+      // but the champion, and a fresh algorithm state
+      const auto cx = pops[i].champion_x();
+      const auto cf = pops[i].champion_f();
+      const unsigned seed = o.seed * 1000u + static_cast<unsigned>(i) + 7919u * st.round;
+      pagmo::population fresh(pops[i].get_problem(), 0u, seed);
+      pagmo::detail::random_engine_type rng(seed + 250u);
+      fresh.push_back(cx, cf);
+      while (fresh.size() < o.population) fresh.push_back(pagmo::random_decision_vector(fresh.get_problem(), rng));
+      pops[i] = fresh;
+      algos[i] = make_algorithm(o, seed, cx.size());
+      st.stale[i] = 0;
+    }
+    if (pops[i].champion_f()[0] < st.best) {
+      st.best = pops[i].champion_f()[0];
+      st.best_x = pops[i].champion_x();
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) st.islands[i] = pack(algos[i], pops[i]);
+}
+
+// a local search from the best (compass search), its simulations counted with the budget's
+void polish(State& st, const std::string& key, const OptimiserSpec& o) {
+  const pagmo::problem prob{PagmoProblem{key}};
+  pagmo::population pop(prob, 0u, o.seed);
+  pop.push_back(st.best_x);
+  pagmo::algorithm cs{pagmo::compass_search(static_cast<unsigned>(o.polish_budget), 0.05, 1e-4, 0.5)};
+  pop = cs.evolve(pop);
+  if (pop.champion_f()[0] < st.best) {
+    st.best = pop.champion_f()[0];
+    st.best_x = pop.champion_x();
+  }
+  st.convergence.back().evaluations += static_cast<long>(pop.get_problem().get_fevals());
+}
+
+}  // namespace
+
+std::unique_ptr<IslandRunner> thread_runner() { return std::make_unique<ThreadRunner>(); }
+
+std::string evolve_island(const std::string& island, unsigned generations) {
+  pagmo::algorithm a;
+  pagmo::population p;
+  unpack(island, a, p);
+  for (unsigned g = 0; g < generations; ++g) p = a.evolve(p);
+  return pack(a, p);
+}
+
+OptimiserResult optimise(const Problem& problem, const OptimiserSpec& o, const std::string& checkpoint, bool resume,
+                         IslandRunner& runner, const std::function<void(const RoundReport&)>& report) {
+  const std::string key = problem.name;
+  register_problem(key, std::make_shared<Problem>(problem));
+  State st;
+  if (resume && std::filesystem::exists(checkpoint)) {
+    st = unpack_state(read_all(checkpoint));
+  } else {
+    st.islands = first_islands(key, problem, o, problem.start);
+    between_rounds(st, o);  // the first champions (no migration effect on fresh populations' ranking)
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  long evals = evaluations_of(st.islands);
+  const long evals0 = evals;
+  while (evals < o.budget && !(o.target > 0 && st.best <= o.target)) {
+    st.islands = runner.evolve(st.islands, 1);
+    between_rounds(st, o);
+    ++st.round;
+    evals = evaluations_of(st.islands);
+    RoundReport r;
+    r.round = st.round;
+    r.evaluations = evals;
+    r.best = st.best;
+    r.best_x = st.best_x;
+    r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    r.evaluations_per_s = r.wall_s > 0 ? (evals - evals0) / r.wall_s : 0;
+    r.eta_s = r.evaluations_per_s > 0 ? std::max(0L, o.budget - evals) / r.evaluations_per_s : 0;
+    st.convergence.push_back(r);
+    if (!checkpoint.empty()) write_file_atomically(checkpoint, pack_state(st));
+    if (report) report(r);
+  }
+  if (!o.polish.empty() && !st.convergence.empty()) polish(st, key, o);
+  OptimiserResult res;
+  res.best = st.best;
+  res.best_x = st.best_x;
+  res.evaluations = st.convergence.empty() ? evals : st.convergence.back().evaluations;
+  res.rounds = st.round;
+  res.convergence = st.convergence;
+  return res;
+}
+
+}  // namespace kanegen::fit

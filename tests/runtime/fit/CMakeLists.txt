@@ -1,0 +1,26 @@
+# tests of runtime/fit: each component kind and group against hand-computed numbers, the penalties
+# at and beyond their thresholds, the thesis presets on synthetic comparisons with known differences
+# and against the thesis' published component tables, the JSON breakdown, and the file:line:col
+# errors of bad definitions
+add_executable(kanegen_fit_test
+  components_test.cpp
+  penalties_test.cpp
+  presets_test.cpp
+  score_file_test.cpp
+  score_json_test.cpp
+)
+target_link_libraries(kanegen_fit_test PRIVATE kanegen::fit GTest::gtest_main)
+target_compile_definitions(kanegen_fit_test PRIVATE KANEGEN_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
+gtest_discover_tests(kanegen_fit_test TEST_PREFIX "fit.")
+
+# the match library: the optimiser on closed-form problems (determinism, checkpoint and resume)
+add_executable(kanegen_match_test optimiser_test.cpp)
+target_link_libraries(kanegen_match_test PRIVATE kanegen::match GTest::gtest_main)
+gtest_discover_tests(kanegen_match_test TEST_PREFIX "match.")
+
+# the hopper twin experiment as a user runs it: score below 1 %, the hidden numbers recovered, and a
+# run killed with SIGKILL and resumed ending exactly as the uninterrupted one
+add_test(NAME examples_match_hopper_twin
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hopper_twin_test.sh $<TARGET_FILE:kanegen> ${PROJECT_SOURCE_DIR}
+    ${CMAKE_CURRENT_BINARY_DIR}/hopper_twin)
+set_tests_properties(examples_match_hopper_twin PROPERTIES ENVIRONMENT "KANEGEN_CACHE_DIR=${CMAKE_BINARY_DIR}/model-cache")
