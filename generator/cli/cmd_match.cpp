@@ -13,6 +13,12 @@
 #include "kanegen/fit/match_output.h"
 #include "kanegen/fit/objective.h"
 #include "kanegen/fit/score_json.h"
+#ifdef KANEGEN_WITH_MPI
+#include <mpi.h>
+
+#include "kanegen/fit/mpi_runner.h"
+#include "kanegen/fit/pagmo_problem.h"
+#endif
 
 namespace kanegen::cli {
 namespace {
@@ -24,8 +30,7 @@ struct LoadedMatch {
 };
 
 LoadedMatch load(const std::string& path, const std::vector<std::string>& sets, const std::vector<std::string>& match_sets) {
-  fit::MatchSpec spec = fit::load_match(path, match_sets);
-  spec.sets.insert(spec.sets.end(), sets.begin(), sets.end());
+  fit::MatchSpec spec = fit::load_match(path, match_sets, sets);
   LoadedMatch m;
   simulate::ScenarioFile scenario = simulate::ScenarioFile::load(spec.scenario);
   m.model = load_runnable_model(simulate::scenario_model(scenario).file);
@@ -35,7 +40,9 @@ LoadedMatch load(const std::string& path, const std::vector<std::string>& sets, 
 
 // the best point's largest score components, for the progress line
 std::string largest_components(const fit::Objective& o, const std::vector<double>& x) {
-  const fit::TrialEvaluation e = o.evaluate(x, 0);
+  std::size_t first = 0;
+  while (!o.spec().trials[first].fitted) ++first;
+  const fit::TrialEvaluation e = o.evaluate(x, first);
   if (e.failed) return "failed: " + e.error;
   std::vector<std::pair<double, std::string>> parts;
   for (const fit::ComponentValue& c : e.score.root.of) parts.emplace_back(c.value, c.name);
@@ -47,16 +54,66 @@ std::string largest_components(const fit::Objective& o, const std::vector<double
   return s;
 }
 
+struct MatchOptions {
+  std::string match, out;
+  long budget = 0;
+  long seed = -1, islands = 0;
+  bool resume = false, quiet = false, mpi = false;
+  std::vector<std::string> sets, match_sets;
+};
+
+// rank 0 (or the only process): the optimiser, its progress and the output folder
+void optimise_and_write(const MatchOptions& o, fit::IslandRunner& runner) {
+  LoadedMatch m = load(o.match, o.sets, o.match_sets);
+  fit::OptimiserSpec os = m.objective->spec().optimiser;
+  if (o.budget > 0) os.budget = o.budget;
+  if (o.seed >= 0) os.seed = static_cast<unsigned>(o.seed);
+  if (o.islands > 0) os.islands = static_cast<unsigned>(o.islands);
+  std::filesystem::create_directories(o.out);
+  const fit::Objective& obj = *m.objective;
+  auto report = [&](const fit::RoundReport& r) {
+    if (o.quiet) return;
+    fmt::print("round {:4}: {:6} simulations, best {:.4f} ({}), {:.1f} simulations/s, ETA {:.0f} s\n", r.round,
+               r.evaluations, r.best, largest_components(obj, r.best_x), r.evaluations_per_s, r.eta_s);
+    std::fflush(stdout);
+  };
+  const fit::OptimiserResult r = fit::optimise(obj.problem(), os, o.out + "/checkpoint.bin", o.resume, runner, report);
+  const long failed = obj.failures();
+  fit::write_match_outputs(obj, r, o.out);
+  fmt::print("{}: best score {:.4f} after {} simulations ({} failed) in {} rounds; wrote {}/score.json, best.toml\n",
+             o.match, r.best, r.evaluations, failed, r.rounds, o.out);
+}
+
+#ifdef KANEGEN_WITH_MPI
+// under mpirun: rank 0 optimises with the islands on the other ranks, which evolve what it sends.
+// An error on any rank ends the job (the others would wait for it forever).
+void run_mpi(const MatchOptions& o) {
+  MPI_Init(nullptr, nullptr);
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  try {
+    if (rank > 0) {
+      LoadedMatch m = load(o.match, o.sets, o.match_sets);
+      const fit::Problem p = m.objective->problem();
+      fit::register_problem(p.name, std::make_shared<fit::Problem>(p));
+      fit::mpi_worker_loop();
+    } else {
+      auto runner = fit::mpi_runner();
+      optimise_and_write(o, *runner);
+      fit::mpi_stop_workers();
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "kanegen match (rank %d): %s\n", rank, e.what());
+    MPI_Abort(MPI_COMM_WORLD, 1);
+  }
+  MPI_Finalize();
+}
+#endif
+
 }  // namespace
 
 void add_match_command(CLI::App& app) {
-  struct Opts {
-    std::string match, out;
-    long budget = 0;
-    long seed = -1, islands = 0;
-    bool resume = false, quiet = false;
-    std::vector<std::string> sets, match_sets;
-  };
+  using Opts = MatchOptions;
   auto o = std::make_shared<Opts>();
   CLI::App* cmd = app.add_subcommand("match", "fit a scenario to recordings (docs/match-format.md)");
   cmd->add_option("MATCH", o->match, "match file (.toml)")->required();
@@ -66,30 +123,19 @@ void add_match_command(CLI::App& app) {
   cmd->add_option("--islands", o->islands, "islands (default: the match file's)");
   cmd->add_flag("--resume", o->resume, "continue from OUTDIR/checkpoint.bin");
   cmd->add_flag("--quiet", o->quiet, "no progress lines");
+#ifdef KANEGEN_WITH_MPI
+  cmd->add_flag("--mpi", o->mpi, "islands on MPI ranks: mpirun -n N kanegen match ... --mpi (rank 0 writes)");
+#endif
   cmd->add_option("--set", o->sets, "name=value: a number of the scenario")->take_all();
   cmd->add_option("--match-set", o->match_sets,
                   "name=value: a value of the match file (e.g. trial.NAME.recording=DIR, optimiser.population=20)")
       ->take_all();
   cmd->callback([o]() {
-    LoadedMatch m = load(o->match, o->sets, o->match_sets);
-    fit::OptimiserSpec os = m.objective->spec().optimiser;
-    if (o->budget > 0) os.budget = o->budget;
-    if (o->seed >= 0) os.seed = static_cast<unsigned>(o->seed);
-    if (o->islands > 0) os.islands = static_cast<unsigned>(o->islands);
-    std::filesystem::create_directories(o->out);
-    const fit::Objective& obj = *m.objective;
-    auto report = [&](const fit::RoundReport& r) {
-      if (o->quiet) return;
-      fmt::print("round {:4}: {:6} simulations, best {:.4f} ({}), {:.1f} simulations/s, ETA {:.0f} s\n", r.round,
-                 r.evaluations, r.best, largest_components(obj, r.best_x), r.evaluations_per_s, r.eta_s);
-      std::fflush(stdout);
-    };
+#ifdef KANEGEN_WITH_MPI
+    if (o->mpi) return run_mpi(*o);
+#endif
     auto runner = fit::thread_runner();
-    const fit::OptimiserResult r =
-        fit::optimise(obj.problem(), os, o->out + "/checkpoint.bin", o->resume, *runner, report);
-    fit::write_match_outputs(obj, r, o->out);
-    fmt::print("{}: best score {:.4f} after {} simulations ({} failed) in {} rounds; wrote {}/score.json, best.toml\n",
-               o->match, r.best, r.evaluations, obj.failures(), r.rounds, o->out);
+    optimise_and_write(*o, *runner);
   });
 
   auto s = std::make_shared<Opts>();

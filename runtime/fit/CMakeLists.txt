@@ -29,3 +29,13 @@ kanegen_runtime_library(match
 )
 target_link_libraries(kanegen_match PUBLIC kanegen::fit kanegen::data kanegen::simulate kanegen::signal Pagmo::pagmo
   PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
+
+# islands on MPI ranks (OpenMPI), when MPI is there
+find_package(MPI COMPONENTS CXX)
+if(MPI_CXX_FOUND)
+  target_sources(kanegen_match PRIVATE src/mpi_runner.cpp)
+  target_link_libraries(kanegen_match PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(kanegen_match PUBLIC KANEGEN_WITH_MPI=1)
+else()
+  message(STATUS "kanegen: MPI not found, kanegen match --mpi not built (Debian: libopenmpi-dev, openmpi-bin)")
+endif()

@@ -30,10 +30,26 @@ std::vector<std::string> strings_or_empty(const Table& t, const char* key) {
   return t.has(key) ? t.strings(key) : std::vector<std::string>{};
 }
 
+// entries of [[kind]]: tables with a unique name (a trial's names an output folder: letters, digits, _ . -)
+void named(const Value& list, const char* kind, bool folder_name) {
+  if (!list.is_array()) fail(list.at, fmt::format("'{}' must be an array of tables ([[{}]])", kind, kind));
+  for (std::size_t i = 0; i < list.items.size(); ++i) {
+    const Value& e = list.items[i];
+    const std::string n = e.entry_name();
+    if (n.empty()) fail(e.at, fmt::format("[[{}]] #{} needs a name", kind, i + 1));
+    if (folder_name && (n.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_.-") !=
+                            std::string::npos || n == "." || n == ".."))
+      fail(e.at, fmt::format("trial name '{}': letters, digits, '_', '.' and '-' only (it names a folder)", n));
+    for (std::size_t j = 0; j < i; ++j)
+      if (list.items[j].entry_name() == n) fail(e.at, fmt::format("[[{}]] '{}' appears twice", kind, n));
+  }
+}
+
 TrialSpec trial(const Value& v) {
   Table t(v, fmt::format("trial '{}'", v.entry_name()));
   t.only({"name", "recording", "fitted", "set"});
   TrialSpec s;
+  s.at = v.at;
   s.name = v.entry_name();
   s.recording = path_from(t.need("recording"), t.string("recording"));
   s.fitted = t.boolean_or("fitted", true);
@@ -125,7 +141,9 @@ OptimiserSpec optimiser(const Table& t) {
     if (v != std::floor(v) || v < least) t.error(key, fmt::format("'{}' must be a whole number >= {}", key, least));
     return v;
   };
-  o.population = static_cast<unsigned>(whole("population", o.population, 2));
+  // pagmo's least population per algorithm
+  const double least = o.algorithm == "cmaes" ? 5 : (o.algorithm == "sade" || o.algorithm == "de1220") ? 7 : 2;
+  o.population = static_cast<unsigned>(whole("population", o.population, least));
   o.islands = static_cast<unsigned>(whole("islands", o.islands, 1));
   o.generations_per_round = static_cast<unsigned>(whole("generations_per_round", o.generations_per_round, 1));
   o.budget = static_cast<long>(whole("budget", static_cast<double>(o.budget), 1));
@@ -140,20 +158,24 @@ OptimiserSpec optimiser(const Table& t) {
 
 }  // namespace
 
-MatchSpec load_match(const std::string& path, const std::vector<std::string>& sets) {
+MatchSpec load_match(const std::string& path, const std::vector<std::string>& match_sets,
+                     const std::vector<std::string>& scenario_sets) {
   MatchSpec m;
   m.file = path;
   m.tree = simulate::ScenarioFile::load(path, kMatchFormat);
-  for (const std::string& a : sets) m.tree.set(a);
+  for (const std::string& a : match_sets) m.tree.set(a);
   const Table root(m.tree.root(), "match");
   root.only({"description", "scenario", "set", "time_zero_event", "time_end_event", "trial", "channel", "scalars", "parameter", "score",
              "optimiser"});
   m.scenario = path_from(root.need("scenario"), root.string("scenario"));
   m.sets = strings_or_empty(root, "set");
+  m.sets.insert(m.sets.end(), scenario_sets.begin(), scenario_sets.end());
   m.time_zero_event = root.string_or("time_zero_event", m.time_zero_event);
   m.time_end_event = root.string_or("time_end_event", "");
   for (const char* key : {"trial", "channel", "parameter"})
     if (!root.has(key)) fail(root.value().at, fmt::format("missing [[{}]]", key));
+  named(root.need("trial"), "trial", true);
+  named(root.need("channel"), "channel", false);
   for (const Value& v : root.need("trial").items) m.trials.push_back(trial(v));
   if (std::none_of(m.trials.begin(), m.trials.end(), [](const TrialSpec& t) { return t.fitted; }))
     fail(root.need("trial").at, "no trial is fitted (fitted = true)");

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -17,7 +18,7 @@ namespace {
 double value_of(const ParameterSpec& p, double x) { return p.log ? std::exp(x) : x; }
 double coordinate_of(const ParameterSpec& p, double v) { return p.log ? std::log(v) : v; }
 
-TrialData load_trial(const TrialSpec& t, const MatchSpec& m) {
+TrialData load_recorded(const TrialSpec& t, const MatchSpec& m) {
   TrialData d;
   d.spec = t;
   d.recording = data::read_recording(t.recording);
@@ -38,6 +39,30 @@ TrialData load_trial(const TrialSpec& t, const MatchSpec& m) {
   for (const ScalarSpec& s : m.scalars)
     d.scalars[s.name] = s.from_events ? d.recording.event(s.event_to) - d.recording.event(s.event_from) : s.value;
   return d;
+}
+
+// the recording of a trial; its errors name the trial's table
+TrialData load_trial(const TrialSpec& t, const MatchSpec& m) {
+  try {
+    return load_recorded(t, m);
+  } catch (const simulate::ScenarioError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw simulate::ScenarioError(fmt::format("{}: trial '{}': {}", t.at.str(), t.name, e.what()));
+  }
+}
+
+// the names the score reads that the match file must provide: compared channels, recorded scalars
+void check_needs(const ScoreDefinition& score, const MatchSpec& m) {
+  const Needs n = needs(score);
+  for (const std::string& c : n.channels)
+    if (std::none_of(m.channels.begin(), m.channels.end(), [&](const ChannelSpec& s) { return s.name == c; }))
+      throw simulate::ScenarioError(
+          fmt::format("{}: the score compares channel '{}': no [[channel]] of that name", m.score.at.str(), c));
+  for (const std::string& c : n.scalars)
+    if (std::none_of(m.scalars.begin(), m.scalars.end(), [&](const ScalarSpec& s) { return s.name == c; }))
+      throw simulate::ScenarioError(
+          fmt::format("{}: the score compares scalar '{}': it is not in [scalars]", m.score.at.str(), c));
 }
 
 // the simulation's scalars a score may read: contact time, jump height, flights, and every metric
@@ -63,6 +88,7 @@ Objective::Objective(MatchSpec spec, const Model& model) : spec_(std::move(spec)
   base_ = simulate::ScenarioFile::load(spec_.scenario);
   for (const std::string& a : spec_.sets) base_.set(a);
   score_ = read_score(spec_.score);
+  check_needs(score_, spec_);
   for (const TrialSpec& t : spec_.trials) trials_.push_back(load_trial(t, spec_));
   const long fitted = std::count_if(spec_.trials.begin(), spec_.trials.end(), [](const TrialSpec& t) { return t.fitted; });
   for (const ParameterSpec& p : spec_.parameters) {
@@ -150,10 +176,7 @@ TrialEvaluation Objective::evaluate(const std::vector<double>& x, std::size_t tr
     e.failed = true;
     e.error = ex.what();
   }
-  if (e.failed) {
-    e.score.total = kFailedScore;
-    ++*failures_;
-  }
+  if (e.failed) e.score.total = kFailedScore;
   return e;
 }
 
@@ -162,7 +185,9 @@ double Objective::fitness(const std::vector<double>& x) const {
   int n = 0;
   for (std::size_t k = 0; k < spec_.trials.size(); ++k)
     if (spec_.trials[k].fitted) {
-      sum += evaluate(x, k).score.total;
+      const TrialEvaluation e = evaluate(x, k);
+      if (e.failed) ++*failures_;
+      sum += e.score.total;
       ++n;
     }
   return sum / n;
@@ -173,7 +198,7 @@ Problem Objective::problem() const {
   p.lower = lower_;
   p.upper = upper_;
   p.start = start_;
-  p.name = "kanegen match " + spec_.file;
+  p.name = "kanegen match " + std::filesystem::weakly_canonical(spec_.file).string();
   p.fitness = [this](const std::vector<double>& x) { return fitness(x); };
   return p;
 }

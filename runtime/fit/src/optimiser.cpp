@@ -102,22 +102,25 @@ class ThreadRunner : public IslandRunner {
   }
 };
 
-// the algorithm of an island: pagmo's, one round's generations per evolve call, state kept between
-// calls where pagmo offers it (memory = true)
+// the algorithm of an island: pagmo's, one round's generations per evolve call, its state kept
+// between calls where pagmo's serialisation keeps it (cmaes, sade; sga has none)
 pagmo::algorithm make_algorithm(const OptimiserSpec& o, unsigned seed, std::size_t dim) {
   const unsigned g = o.generations_per_round;
   if (o.algorithm == "cmaes") return pagmo::algorithm{pagmo::cmaes(g, -1, -1, -1, -1, 0.3, 0.0, 0.0, true, true, seed)};
   if (o.algorithm == "sga")
     return pagmo::algorithm{pagmo::sga(g, .90, 1., 0.02, 1., 2u, "exponential", "polynomial", "tournament", seed)};
   if (o.algorithm == "sade") return pagmo::algorithm{pagmo::sade(g, 2u, 1u, 0.0, 0.0, true, seed)};
+  // de1220's and pso_gen's memory does not survive pagmo's serialisation (the checkpoint's and MPI's
+  // form of an island): they start each round from the population
   if (o.algorithm == "de1220")
-    return pagmo::algorithm{pagmo::de1220(g, pagmo::de1220_statics<void>::allowed_variants, 1u, 0.0, 0.0, true, seed)};
+    return pagmo::algorithm{pagmo::de1220(g, pagmo::de1220_statics<void>::allowed_variants, 1u, 0.0, 0.0, false, seed)};
   if (o.algorithm == "pso_gen")
-    return pagmo::algorithm{pagmo::pso_gen(g, 0.7298, 2.05, 2.05, 0.5, 5u, 2u, 4u, true, seed)};
+    return pagmo::algorithm{pagmo::pso_gen(g, 0.7298, 2.05, 2.05, 0.5, 5u, 2u, 4u, false, seed)};
   if (o.algorithm == "simulated_annealing") {
-    // one round: about one population's worth of simulations (Corana's bins of the dimension)
-    const unsigned bin = std::max(1u, static_cast<unsigned>(o.population * g / std::max<std::size_t>(1, dim)));
-    return pagmo::algorithm{pagmo::simulated_annealing(10., .1, 1u, 1u, bin, 1., seed)};
+    // each round one anneal from T = 10 to 0.1 in 10 steps (Corana), from the island's best, of about
+    // one population's worth of simulations (bins of the dimension)
+    const unsigned bin = std::max(1u, static_cast<unsigned>(o.population * g / (10 * std::max<std::size_t>(1, dim))));
+    return pagmo::algorithm{pagmo::simulated_annealing(10., .1, 10u, 1u, bin, 1., seed)};
   }
   throw std::invalid_argument("unknown algorithm " + o.algorithm);
 }
@@ -266,7 +269,10 @@ void polish(State& st, const std::string& key, const OptimiserSpec& o) {
     st.best = pop.champion_f()[0];
     st.best_x = pop.champion_x();
   }
-  st.convergence.back().evaluations += static_cast<long>(pop.get_problem().get_fevals());
+  RoundReport& last = st.convergence.back();
+  last.evaluations += static_cast<long>(pop.get_problem().get_fevals());
+  last.best = st.best;
+  last.best_x = st.best_x;
 }
 
 }  // namespace
@@ -290,7 +296,7 @@ OptimiserResult optimise(const Problem& problem, const OptimiserSpec& o, const s
     st = unpack_state(read_all(checkpoint));
   } else {
     st.islands = first_islands(key, problem, o, problem.start);
-    between_rounds(st, o);  // the first champions (no migration effect on fresh populations' ranking)
+    between_rounds(st, o);  // the first champions, and a first migration
   }
   const auto t0 = std::chrono::steady_clock::now();
   long evals = evaluations_of(st.islands);

@@ -12,7 +12,11 @@ using simulate::Value;
 
 std::string toml_value(const Value& v) {
   switch (v.kind) {
-    case Value::Kind::number: return fmt::format("{:.17g}", v.number);
+    case Value::Kind::number: {
+      // the shortest text that reads back to the same double, always a TOML float or integer
+      std::string t = fmt::format("{}", v.number);
+      return t;
+    }
     case Value::Kind::boolean: return v.boolean ? "true" : "false";
     case Value::Kind::string: {
       std::string s = "\"";

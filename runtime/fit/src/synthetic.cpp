@@ -34,15 +34,20 @@ SynthesisSpec read_synthesis(const std::string& path) {
   const Table root(f.root(), "synthesis");
   root.only({"description", "seed", "time_zero_s", "channel"});
   SynthesisSpec s;
-  s.seed = static_cast<unsigned>(root.number_or("seed", 1));
+  const double seed = root.number_or("seed", 1);
+  if (!(seed >= 0) || seed != std::floor(seed) || seed > 4294967295.0) root.error("seed", "seed must be a whole number >= 0");
+  s.seed = static_cast<unsigned>(seed);
   s.time_zero = root.number_or("time_zero_s", 0.0);
   for (const simulate::Value& v : root.need("channel").items) {
     Table t(v, fmt::format("channel '{}'", v.entry_name()));
+    if (v.entry_name().empty()) t.error("name", "a [[channel]] needs a name");
     t.only({"name", "column", "unit", "rate_hz", "noise", "cutoff_hz"});
     SyntheticChannel c{v.entry_name(), t.string("column"), t.string_or("unit", ""), t.number_or("rate_hz", 1000),
                        t.number_or("noise", 0), t.number_or("cutoff_hz", 0)};
-    if (!(c.rate_hz > 0) || c.noise < 0 || c.cutoff_hz < 0 || (c.cutoff_hz > 0 && c.cutoff_hz >= c.rate_hz / 2))
-      t.error("rate_hz", "rate_hz > 0, noise >= 0 and 0 <= cutoff_hz < rate_hz / 2");
+    if (!(c.rate_hz > 0)) t.error("rate_hz", "rate_hz must be > 0");
+    if (!(c.noise >= 0)) t.error("noise", "noise (a standard deviation) must be >= 0");
+    if (!(c.cutoff_hz >= 0) || (c.cutoff_hz > 0 && c.cutoff_hz >= c.rate_hz / 2))
+      t.error("cutoff_hz", "cutoff_hz must be 0 (no filter) or between 0 and half of rate_hz");
     s.channels.push_back(c);
   }
   return s;

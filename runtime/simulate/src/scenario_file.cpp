@@ -327,8 +327,7 @@ void ScenarioFile::set(const std::string& a) {
     v = &model->fields.back().second;
   }
   if (!v || v->is_table() || v->is_array())
-    throw ScenarioError(fmt::format("--set '{}': the scenario has no number, switch or text '{}' "
-                                    "(kanegen run SCENARIO --list-parameters lists the numbers)", a, name));
+    throw ScenarioError(fmt::format("--set '{}': {} has no number, switch or text '{}'", a, path_, name));
   if (v->is_number()) {
     errno = 0;
     char* end = nullptr;

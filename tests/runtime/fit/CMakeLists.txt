@@ -24,3 +24,13 @@ add_test(NAME examples_match_hopper_twin
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hopper_twin_test.sh $<TARGET_FILE:kanegen> ${PROJECT_SOURCE_DIR}
     ${CMAKE_CURRENT_BINARY_DIR}/hopper_twin)
 set_tests_properties(examples_match_hopper_twin PROPERTIES ENVIRONMENT "KANEGEN_CACHE_DIR=${CMAKE_BINARY_DIR}/model-cache")
+
+# kanegen match on 2 and 3 MPI ranks (loopback) against the threads' result, with a worker failing
+find_program(KANEGEN_MPIRUN mpirun)
+if(KANEGEN_MPIRUN AND TARGET MPI::MPI_CXX)
+  add_test(NAME examples_match_mpi
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi_test.sh $<TARGET_FILE:kanegen> ${PROJECT_SOURCE_DIR}
+      ${CMAKE_CURRENT_BINARY_DIR}/mpi)
+  set_tests_properties(examples_match_mpi PROPERTIES ENVIRONMENT "KANEGEN_CACHE_DIR=${CMAKE_BINARY_DIR}/model-cache"
+    TIMEOUT 300)
+endif()

@@ -13,6 +13,7 @@ namespace kanegen::fit {
 
 // one recorded trial: a recording directory (kanegen::data recording.toml + CSVs)
 struct TrialSpec {
+  simulate::Location at;          // its [[trial]] table
   std::string name;
   std::string recording;          // directory (absolute, or relative to the working directory)
   bool fitted = true;             // false: held out (scored with the fitted physical parameters)
@@ -75,8 +76,10 @@ struct MatchSpec {
 
 inline const std::string kMatchFormat = "kanegen.match/1";
 
-// read a match file; parameter patterns are expanded against the scenario's numbers (which the
-// scenario file, with the match's sets, holds). Throws simulate::ScenarioError.
-MatchSpec load_match(const std::string& path, const std::vector<std::string>& sets = {});
+// read a match file, with match_sets ("name=value" on the match file's values) and scenario_sets
+// (added to its `set` list); parameter patterns are expanded against the scenario's numbers with
+// those sets applied. Throws simulate::ScenarioError.
+MatchSpec load_match(const std::string& path, const std::vector<std::string>& match_sets = {},
+                     const std::vector<std::string>& scenario_sets = {});
 
 }  // namespace kanegen::fit

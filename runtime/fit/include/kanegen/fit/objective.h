@@ -47,8 +47,8 @@ class Objective {
   Objective(MatchSpec spec, const Model& model);
 
   const MatchSpec& spec() const { return spec_; }
-  // the search space: shared parameters, then each fitted trial's per-trial ones; log-scale
-  // parameters as log(value)
+  // the search space: the parameters in the match's order, a per-trial one once per fitted trial
+  // (in the trials' order); log-scale parameters as log(value)
   std::size_t dimension() const { return lower_.size(); }
   Problem problem() const;
   // the varied numbers' (dotted name, value) of trial k at x (k indexes spec().trials)
@@ -56,7 +56,7 @@ class Objective {
   simulate::ScenarioFile scenario(const std::vector<double>& x, std::size_t trial) const;
   // simulate and score trial k; never throws (a failure is recorded in the result)
   TrialEvaluation evaluate(const std::vector<double>& x, std::size_t trial) const;
-  // the mean score of the fitted trials (kFailedScore for a failed one)
+  // the mean score of the fitted trials (kFailedScore for a failed one); failures() counts those
   double fitness(const std::vector<double>& x) const;
   long failures() const { return failures_->load(); }
 

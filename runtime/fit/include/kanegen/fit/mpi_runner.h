@@ -1,0 +1,25 @@
+// kanegen fit: islands evolved on MPI ranks (OpenMPI). Rank 0 runs the optimiser; every round it
+// sends each island (its algorithm and population, serialised) to a worker rank, island i to rank
+// 1 + i mod (size - 1), and places the evolved islands back by index, so that the result is the
+// threads' result whatever the ranks' timing. A worker whose evolution fails reports it; its island
+// is given to the next worker. (A worker process that dies ends the whole job under OpenMPI 4.1,
+// which has no fault-tolerant MPI; the checkpoint lets --resume continue it.)
+#pragma once
+
+#include <memory>
+
+#include "kanegen/fit/optimiser.h"
+
+namespace kanegen::fit {
+
+// MPI must be initialised. Rank 0 only; with one rank the islands evolve in threads.
+std::unique_ptr<IslandRunner> mpi_runner();
+
+// the loop of ranks > 0: evolve what rank 0 sends until it says stop. The problem of the islands
+// must be registered (register_problem) under the name rank 0 uses.
+void mpi_worker_loop();
+
+// rank 0: tell the workers to stop (after the optimiser)
+void mpi_stop_workers();
+
+}  // namespace kanegen::fit
