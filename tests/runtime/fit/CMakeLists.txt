@@ -27,7 +27,7 @@ set_tests_properties(examples_match_hopper_twin PROPERTIES ENVIRONMENT "KANEGEN_
 
 # kanegen match on 2 and 3 MPI ranks (loopback) against the threads' result, with a worker failing
 find_program(KANEGEN_MPIRUN mpirun)
-if(KANEGEN_MPIRUN AND TARGET MPI::MPI_CXX)
+if(KANEGEN_MPIRUN AND KANEGEN_WITH_MPI)
   add_test(NAME examples_match_mpi
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi_test.sh $<TARGET_FILE:kanegen> ${PROJECT_SOURCE_DIR}
       ${CMAKE_CURRENT_BINARY_DIR}/mpi)
