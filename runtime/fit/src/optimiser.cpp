@@ -81,23 +81,28 @@ void unpack(const std::string& s, pagmo::algorithm& a, pagmo::population& p) {
   ar >> a >> p;
 }
 
+// fn(i) for i < n, each in its own thread; the first exception of any is rethrown after all end
+void in_threads(std::size_t n, const std::function<void(std::size_t)>& fn) {
+  std::vector<std::exception_ptr> errors(n);
+  std::vector<std::thread> threads;
+  for (std::size_t i = 0; i < n; ++i)
+    threads.emplace_back([&, i] {
+      try {
+        fn(i);
+      } catch (...) {
+        errors[i] = std::current_exception();
+      }
+    });
+  for (auto& t : threads) t.join();
+  for (const auto& e : errors)
+    if (e) std::rethrow_exception(e);
+}
+
 class ThreadRunner : public IslandRunner {
  public:
   std::vector<std::string> evolve(const std::vector<std::string>& islands, unsigned generations) override {
     std::vector<std::string> out(islands.size());
-    std::vector<std::exception_ptr> errors(islands.size());
-    std::vector<std::thread> threads;
-    for (std::size_t i = 0; i < islands.size(); ++i)
-      threads.emplace_back([&, i] {
-        try {
-          out[i] = evolve_island(islands[i], generations);
-        } catch (...) {
-          errors[i] = std::current_exception();
-        }
-      });
-    for (auto& t : threads) t.join();
-    for (const auto& e : errors)
-      if (e) std::rethrow_exception(e);
+    in_threads(islands.size(), [&](std::size_t i) { out[i] = evolve_island(islands[i], generations); });
     return out;
   }
 };
@@ -182,25 +187,15 @@ std::string read_all(const std::string& path) {
 std::vector<std::string> first_islands(const std::string& key, const Problem& p, const OptimiserSpec& o,
                                        const std::vector<double>& start) {
   std::vector<std::string> out(o.islands);
-  std::vector<std::exception_ptr> errors(o.islands);
-  std::vector<std::thread> threads;
-  for (unsigned i = 0; i < o.islands; ++i)
-    threads.emplace_back([&, i] {
-      try {
-        const pagmo::problem prob{PagmoProblem{key}};
-        const unsigned seed = o.seed * 1000u + i;
-        pagmo::population pop(prob, 0u, seed + 500u);
-        pagmo::detail::random_engine_type rng(seed + 250u);
-        if (i == 0) pop.push_back(start);
-        while (pop.size() < o.population) pop.push_back(pagmo::random_decision_vector(prob, rng));
-        out[i] = pack(make_algorithm(o, seed, p.lower.size()), pop);
-      } catch (...) {
-        errors[i] = std::current_exception();
-      }
-    });
-  for (auto& t : threads) t.join();
-  for (const auto& e : errors)
-    if (e) std::rethrow_exception(e);
+  in_threads(o.islands, [&](std::size_t i) {
+    const pagmo::problem prob{PagmoProblem{key}};
+    const unsigned seed = o.seed * 1000u + static_cast<unsigned>(i);
+    pagmo::population pop(prob, 0u, seed + 500u);
+    pagmo::detail::random_engine_type rng(seed + 250u);
+    if (i == 0) pop.push_back(start);
+    while (pop.size() < o.population) pop.push_back(pagmo::random_decision_vector(prob, rng));
+    out[i] = pack(make_algorithm(o, seed, p.lower.size()), pop);
+  });
   return out;
 }
 

@@ -34,3 +34,10 @@ if(KANEGEN_MPIRUN AND KANEGEN_WITH_MPI)
   set_tests_properties(examples_match_mpi PROPERTIES ENVIRONMENT "KANEGEN_CACHE_DIR=${CMAKE_BINARY_DIR}/model-cache"
     TIMEOUT 300)
 endif()
+
+# the thesis twin experiment, short version (six hidden numbers of the compliant drop jump)
+add_test(NAME examples_match_thesis_twin
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/thesis_twin_test.sh $<TARGET_FILE:kanegen> ${PROJECT_SOURCE_DIR}
+    ${CMAKE_CURRENT_BINARY_DIR}/thesis_twin)
+set_tests_properties(examples_match_thesis_twin PROPERTIES ENVIRONMENT "KANEGEN_CACHE_DIR=${CMAKE_BINARY_DIR}/model-cache"
+  TIMEOUT 600)
