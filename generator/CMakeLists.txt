@@ -33,7 +33,9 @@ add_executable(kanegen
   cli/cmd_run.cpp
   cli/cmd_match.cpp
   cli/cmd_synthesize.cpp
+  cli/cmd_recording.cpp
+  cli/cmd_scale.cpp
 )
-target_link_libraries(kanegen PRIVATE kanegen::jit kanegen::signal kanegen::simulate kanegen::match CLI11::CLI11 fmt::fmt
+target_link_libraries(kanegen PRIVATE kanegen::jit kanegen::signal kanegen::simulate kanegen::match kanegen::data CLI11::CLI11 fmt::fmt
   nlohmann_json::nlohmann_json)
 install(TARGETS kanegen)

@@ -23,6 +23,8 @@ int main(int argc, char** argv) {
   kanegen::cli::add_import_command(app);
   kanegen::cli::add_compare_command(app);
   kanegen::cli::add_spectral_command(app);
+  kanegen::cli::add_recording_command(app);
+  kanegen::cli::add_scale_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -26,9 +26,10 @@ kanegen_runtime_library(match
   src/overlay.cpp
   src/match_output.cpp
   src/synthetic.cpp
+  src/subject_scale.cpp
 )
 target_link_libraries(kanegen_match PUBLIC kanegen::fit kanegen::data kanegen::simulate kanegen::signal Pagmo::pagmo
-  PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
+  PRIVATE fmt::fmt nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
 
 # islands on MPI ranks (OpenMPI), when MPI is there
 find_package(MPI COMPONENTS CXX)

@@ -17,3 +17,10 @@ target_compile_definitions(kanegen_data_test PRIVATE
   KANEGEN_SHARED_DIR="${KANEGEN_SHARED_DIR}"
   KANEGEN_DATA_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
 gtest_discover_tests(kanegen_data_test TEST_PREFIX "data.")
+
+# the OpenCap recordings example through the kanegen CLI (skips without the reference material)
+add_test(NAME examples_recordings_opencap
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/examples_recordings_opencap_test.sh $<TARGET_FILE:kanegen>
+    ${CMAKE_BINARY_DIR}/examples-out/recordings_opencap)
+set_tests_properties(examples_recordings_opencap PROPERTIES
+  ENVIRONMENT "KANEGEN_CACHE_DIR=${CMAKE_BINARY_DIR}/model-cache;KANEGEN_SHARED_DIR=${KANEGEN_SHARED_DIR}")

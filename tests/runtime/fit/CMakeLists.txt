@@ -41,3 +41,11 @@ add_test(NAME examples_match_thesis_twin
     ${CMAKE_CURRENT_BINARY_DIR}/thesis_twin)
 set_tests_properties(examples_match_thesis_twin PROPERTIES ENVIRONMENT "KANEGEN_CACHE_DIR=${CMAKE_BINARY_DIR}/model-cache"
   TIMEOUT 600)
+
+# subject scaling: the rules on synthetic standing postures, the overlay read back, and OpenCap
+# subjects 4 and 11 scaled (skipped without ../shared)
+add_executable(kanegen_scale_test subject_scale_test.cpp)
+target_link_libraries(kanegen_scale_test PRIVATE kanegen::match GTest::gtest_main)
+target_compile_definitions(kanegen_scale_test PRIVATE KANEGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  KANEGEN_SHARED_DIR="${KANEGEN_SHARED_DIR}")
+gtest_discover_tests(kanegen_scale_test TEST_PREFIX "fit.")
