@@ -87,6 +87,7 @@ std::map<std::string, double> simulated_scalars(const simulate::SimulationResult
 Objective::Objective(MatchSpec spec, const Model& model) : spec_(std::move(spec)), model_(model) {
   base_ = simulate::ScenarioFile::load(spec_.scenario);
   for (const std::string& a : spec_.sets) base_.set(a);
+  if (const simulate::Value* t = base_.find("events.t_end_s"); t && t->is_number()) t_end_ = t->number;
   score_ = read_score(spec_.score);
   check_needs(score_, spec_);
   for (const TrialSpec& t : spec_.trials) trials_.push_back(load_trial(t, spec_));
@@ -172,11 +173,17 @@ TrialEvaluation Objective::evaluate(const std::vector<double>& x, std::size_t tr
       e.failed = true;
       e.error = "the score is not finite";
     }
+  } catch (const simulate::SimulationFailure& ex) {
+    // graded by how far the simulation got: later failures score less
+    e.failed = true;
+    e.error = ex.what();
+    e.score.total = kFailedScore + 100.0 * std::max(0.0, 1.0 - ex.t() / std::max(1e-9, t_end_));
+    return e;
   } catch (const std::exception& ex) {
     e.failed = true;
     e.error = ex.what();
   }
-  if (e.failed) e.score.total = kFailedScore;
+  if (e.failed) e.score.total = kFailedScore + 100.0;
   return e;
 }
 

@@ -109,6 +109,9 @@ class Run : public EventHandler {
     return false;
   }
 
+  void on_failure(double t) override { failed_at_ = t; }
+  double failed_at() const { return failed_at_; }
+
   bool on_output(double t) override {
     // refresh the contact state where a root was missed (|z| clear of 0)
     rhs_.points(t, y_, ps_);
@@ -275,6 +278,7 @@ class Run : public EventHandler {
   std::vector<double> burst_last_, ydot_, yo_, row_, slip_, peak_time_;
   std::vector<std::vector<double>> ratio_peaks_;
   TakeoffTracker tracker_{0.0};
+  double failed_at_ = 0;
 };
 
 }  // namespace
@@ -309,7 +313,12 @@ SimulationResult simulate(const Simulation& sim, const ModelState& initial) {
   lo.dt_out = sim.dt_out;
   lo.stop_at_output_times = true;
   lo.max_restarts = is.max_restarts;
-  const EventLoopStats st = run_event_loop(s, rhs.n_roots(), lo, run);
+  EventLoopStats st;
+  try {
+    st = run_event_loop(s, rhs.n_roots(), lo, run);
+  } catch (const std::runtime_error& e) {
+    throw SimulationFailure(e.what(), run.failed_at());
+  }
   run.finish();
   // peak metrics: the time of each peak as its own metric after it
   std::vector<SimulationResult::Metric> metrics;

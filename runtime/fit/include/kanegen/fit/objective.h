@@ -56,11 +56,12 @@ class Objective {
   simulate::ScenarioFile scenario(const std::vector<double>& x, std::size_t trial) const;
   // simulate and score trial k; never throws (a failure is recorded in the result)
   TrialEvaluation evaluate(const std::vector<double>& x, std::size_t trial) const;
-  // the mean score of the fitted trials (kFailedScore for a failed one); failures() counts those
+  // the mean score of the fitted trials; a failed simulation scores kFailedScore + 100 (1 - t/t_end)
+  // when CVODE stopped at t, kFailedScore + 100 when it could not start; failures() counts them
   double fitness(const std::vector<double>& x) const;
   long failures() const { return failures_->load(); }
 
-  static constexpr double kFailedScore = 1000.0;  // a simulation that fails scores this (in %)
+  static constexpr double kFailedScore = 1000.0;  // a failed simulation scores at least this (in %)
 
  private:
   Comparison compare(const simulate::SimulationResult& r, const TrialData& d) const;
@@ -70,6 +71,7 @@ class Objective {
   ScoreDefinition score_;
   std::vector<TrialData> trials_;
   std::vector<double> lower_, upper_, start_;
+  double t_end_ = 1.0;     // the scenario's events.t_end_s, for grading failures
   std::vector<int> slot_;  // per parameter: its first index in x (per-trial ones: + fitted trial index)
   std::shared_ptr<std::atomic<long>> failures_ = std::make_shared<std::atomic<long>>(0);
 };

@@ -20,6 +20,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -261,7 +262,17 @@ struct SimulationResult {
   const Metric* metric(const std::string& name) const;  // or null
 };
 
-// simulate from `initial`; throws std::runtime_error when CVODE fails
+// CVODE failed during a simulation at time t (s)
+class SimulationFailure : public std::runtime_error {
+ public:
+  SimulationFailure(const std::string& what, double t) : std::runtime_error(what), t_(t) {}
+  double t() const { return t_; }
+
+ private:
+  double t_;
+};
+
+// simulate from `initial`; throws SimulationFailure when CVODE fails
 SimulationResult simulate(const Simulation& sim, const ModelState& initial);
 
 // summary.json (numbers to 17 significant digits; contact time and jump height null without
