@@ -15,6 +15,7 @@ add_executable(kanegen_data_test
 target_link_libraries(kanegen_data_test PRIVATE kanegen::data GTest::gtest_main)
 target_compile_definitions(kanegen_data_test PRIVATE
   KANEGEN_SHARED_DIR="${KANEGEN_SHARED_DIR}"
+  KANEGEN_OPENCAP_PLAN="${PROJECT_SOURCE_DIR}/examples/recordings/opencap/processing.toml"
   KANEGEN_DATA_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
 gtest_discover_tests(kanegen_data_test TEST_PREFIX "data.")
 

@@ -81,28 +81,8 @@ std::vector<double> pelvis_height(const Recording& r) {
   return h;
 }
 
-const char* kPlan = R"([[step]]
-op = "fill_gaps"
-channels = ["*.x", "*.y", "*.z"]
-max_gap_samples = 3
-method = "cubic"
-
-[[step]]
-op = "grf_events"
-force = ["ground_force_1_vy", "ground_force_2_vy"]
-
-[[step]]
-op = "lowpass"
-channels = ["*.x", "*.y", "*.z"]
-cutoff_hz = 12
-
-[[step]]
-op = "joint_centres"
-leg_length_samples = [0, 20]
-
-[[step]]
-op = "sagittal_angles"
-)";
+// the example's processing plan of the drop jumps (examples/recordings/opencap/processing.toml)
+const std::string kPlan = KANEGEN_OPENCAP_PLAN;
 
 }  // namespace
 
@@ -144,7 +124,7 @@ TEST(RealDropJumps, EventsAndJumpHeightBothWays) {
 
 TEST(RealDropJumps, ProcessingPlanGivesTouchdownPosture) {
   KANEGEN_NEED_REAL_DATA(dir);
-  const auto plan = read_processing_plan(kanegen_test::write_temp("opencap_plan.toml", kPlan));
+  const auto plan = read_processing_plan(kPlan);
   std::printf("\n%-8s %7s %7s %7s %7s %7s %7s %7s   (deg at the touchdown sample)\n", "trial", "hip", "knee", "ankle", "mtp",
               "shoulder", "elbow", "trunk");
   for (const auto& trial : kTrials) {

@@ -344,64 +344,20 @@ TEST(SubjectScale, OverlayReadsBackOverTheBase) {
 // ----------------------------------------------------------------------------------- real data
 namespace {
 
-const char* kPlan = R"([[step]]
-op = "fill_gaps"
-channels = ["*.x", "*.y", "*.z"]
-max_gap_samples = 3
-method = "cubic"
-
-[[step]]
-op = "grf_events"
-force = ["ground_force_1_vy", "ground_force_2_vy"]
-
-[[step]]
-op = "lowpass"
-channels = ["*.x", "*.y", "*.z"]
-cutoff_hz = 12
-
-[[step]]
-op = "joint_centres"
-leg_length_samples = [0, 20]
-
-[[step]]
-op = "sagittal_angles"
-)";
-
-// the static trial: no events (the subject stands on the plates throughout)
-const char* kStaticPlan = R"([[step]]
-op = "fill_gaps"
-channels = ["*.x", "*.y", "*.z"]
-max_gap_samples = 3
-method = "cubic"
-
-[[step]]
-op = "lowpass"
-channels = ["*.x", "*.y", "*.z"]
-cutoff_hz = 6
-
-[[step]]
-op = "joint_centres"
-leg_length_samples = [0, 100]
-
-[[step]]
-op = "sagittal_angles"
-)";
-
-std::string write_text(const std::string& path, const std::string& text) {
-  std::ofstream(path) << text;
-  return path;
-}
+// the example's processing plans (examples/recordings/opencap): the drop jumps', the static trial's
+const std::string kPlan = std::string(KANEGEN_SOURCE_DIR) + "/examples/recordings/opencap/processing.toml";
+const std::string kStaticPlan = std::string(KANEGEN_SOURCE_DIR) + "/examples/recordings/opencap/processing_static.toml";
 
 // markers and forces of one trial, processed, written as a recording directory
 std::string processed(const std::string& real, const std::string& prefix, const std::string& name, double mass,
-                      const char* plan, const std::string& tmp) {
+                      const std::string& plan, const std::string& tmp) {
   data::Recording r;
   r.name = name;
   r.subject.id = prefix.substr(0, prefix.rfind('_'));
   r.subject.mass_kg = mass;
   for (auto& c : data::recording_channels(data::read_trc(real + "/" + prefix + "_markers.trc"))) r.put(std::move(c));
   for (auto& c : data::recording_channels(data::read_storage(real + "/" + prefix + "_grf.mot"))) r.put(std::move(c));
-  data::apply_processing(r, data::read_processing_plan(write_text(tmp + "/" + name + "_plan.toml", plan)));
+  data::apply_processing(r, data::read_processing_plan(plan));
   const std::string dir = tmp + "/" + name;
   data::write_recording(r, dir);
   return dir;
