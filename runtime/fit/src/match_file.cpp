@@ -60,8 +60,10 @@ TrialSpec trial(const Value& v) {
 ChannelSpec channel(const Value& v) {
   Table t(v, fmt::format("channel '{}'", v.entry_name()));
   t.only({"name", "simulated", "recorded", "scale", "offset"});
-  return ChannelSpec{v.entry_name(), t.string("simulated"), t.string("recorded"), t.number_or("scale", 1.0),
-                     t.number_or("offset", 0.0)};
+  ChannelSpec c{v.entry_name(), t.string("simulated"), t.strings("recorded"), t.number_or("scale", 1.0),
+                t.number_or("offset", 0.0)};
+  if (c.recorded.empty()) t.error("recorded", "recorded: one or more recording channels (summed)");
+  return c;
 }
 
 ScalarSpec scalar(const std::string& name, const Value& v) {

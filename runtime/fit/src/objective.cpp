@@ -25,12 +25,21 @@ TrialData load_recorded(const TrialSpec& t, const MatchSpec& m) {
   d.t0 = d.recording.event(m.time_zero_event);
   d.t_end = HUGE_VAL;
   for (const ChannelSpec& c : m.channels) {
-    const data::RecordingChannel& rc = d.recording.channel(c.recorded);
+    // the sum of the recorded channels (on the first one's samples: they must share them)
+    const data::RecordingChannel& first = d.recording.channel(c.recorded[0]);
+    std::vector<double> sum = first.v;
+    for (std::size_t j = 1; j < c.recorded.size(); ++j) {
+      const data::RecordingChannel& rc = d.recording.channel(c.recorded[j]);
+      if (rc.t != first.t)
+        throw std::runtime_error("channel '" + c.name + "': '" + c.recorded[j] + "' and '" + c.recorded[0] +
+                                 "' have different samples");
+      for (std::size_t k = 0; k < sum.size(); ++k) sum[k] += rc.v[k];
+    }
     std::vector<double> tt, vv;
-    for (std::size_t k = 0; k < rc.t.size(); ++k)
-      if (std::isfinite(rc.v[k])) {
-        tt.push_back(rc.t[k]);
-        vv.push_back(rc.v[k] * c.scale + c.offset);
+    for (std::size_t k = 0; k < first.t.size(); ++k)
+      if (std::isfinite(sum[k])) {
+        tt.push_back(first.t[k]);
+        vv.push_back(sum[k] * c.scale + c.offset);
       }
     d.splines.push_back(std::make_shared<data::QuinticSpline>(tt, vv));
     d.t_end = std::min(d.t_end, d.splines.back()->t_last());
@@ -71,7 +80,7 @@ std::map<std::string, double> simulated_scalars(const simulate::SimulationResult
   std::map<std::string, double> s;
   const double nan = std::numeric_limits<double>::quiet_NaN();
   s["contact_time_s"] = r.taken_off ? r.contact_time_s : r.t_final - (std::isfinite(r.first_touchdown_s) ? r.first_touchdown_s : 0);
-  s["jump_height_m"] = r.taken_off ? r.jump_height_m : nan;
+  s["jump_height_m"] = std::isfinite(r.jump_height_m) ? r.jump_height_m : nan;
   s["flight_time_before_min_s"] = r.flight_time_before_min_s;
   s["flights_before_min"] = r.flights_before_min;
   s["takeoff_com_height_m"] = r.takeoff_com_height_m;

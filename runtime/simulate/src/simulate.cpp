@@ -124,6 +124,10 @@ class Run : public EventHandler {
   }
 
   void finish() {
+    // no take-off: the jump height is the CoM's height at the end above the standing one (no
+    // flight), so that a match still grades it
+    if (!res_.taken_off && s_.jump.enabled)
+      res_.jump_height_m = yo_[s_.jump.com_height] - res_.standing_com_height_m;
     res_.flight_time_before_min_s = tracker_.flight_time_before_min();
     res_.flights_before_min = tracker_.flights_before_min();
     for (std::size_t k = 0; k < s_.metrics.size(); ++k) {

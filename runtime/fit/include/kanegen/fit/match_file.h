@@ -20,12 +20,13 @@ struct TrialSpec {
   std::vector<std::string> sets;  // scenario --set assignments of this trial (e.g. its touchdown velocities)
 };
 
-// a recording channel compared with a simulation column: recorded value * scale + offset is in the
-// column's unit
+// recording channels compared with a simulation column: (the sum of the recorded channels) * scale
+// + offset is in the column's unit (e.g. two force plates' vertical forces for a model whose foot is
+// both feet)
 struct ChannelSpec {
-  std::string name;       // the score's name for it
-  std::string simulated;  // time-series column
-  std::string recorded;   // recording channel
+  std::string name;                   // the score's name for it
+  std::string simulated;              // time-series column
+  std::vector<std::string> recorded;  // recording channels, summed (one or more)
   double scale = 1, offset = 0;
 };
 

@@ -243,7 +243,7 @@ struct SimulationResult {
   double t_final = 0;
   double takeoff_com_height_m = 0, takeoff_com_vx = 0, takeoff_com_vy = 0;
   double standing_com_height_m = 0;
-  double jump_height_m = 0;
+  double jump_height_m = 0;          // without take-off: the CoM height at the end above standing
   double first_touchdown_s = std::numeric_limits<double>::quiet_NaN();
   double flight_time_before_min_s = 0;
   int flights_before_min = 0;
