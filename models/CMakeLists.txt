@@ -5,12 +5,12 @@ macro(kanegen_repository_model name file)
   list(APPEND KANEGEN_MODELS ${name})
 endmacro()
 
-# validation models (issue 2)
+# validation models (closed forms)
 kanegen_repository_model(pendulum pendulum/pendulum.toml)
 kanegen_repository_model(double_pendulum double_pendulum/double_pendulum.toml)
 kanegen_repository_model(mass_spring_damper mass_spring_damper/mass_spring_damper.toml)
 kanegen_repository_model(rigid_body_3d rigid_body_3d/rigid_body_3d.toml)
-# the thesis drop-jump model (issue 3) and variants: pin joints everywhere, pin knee only
+# the thesis drop-jump model and variants: pin joints everywhere, pin knee only
 kanegen_repository_model(drop_jump_compliant drop_jump/compliant.toml)
 kanegen_repository_model(drop_jump_pin drop_jump/pin.toml)
 kanegen_repository_model(drop_jump_pin_knee drop_jump/pin_knee.toml)

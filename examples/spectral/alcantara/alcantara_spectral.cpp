@@ -1,4 +1,4 @@
-// Real-data example of the spectral toolkit (issue 5, item 4): treadmill running, sacral
+// Real-data example of the spectral toolkit: treadmill running, sacral
 // accelerometer and belt-normal force at 500 Hz (Alcantara et al. 2022, PeerJ 10:e12752; files
 // and units in shared/data/real/README.md, section C).
 //
