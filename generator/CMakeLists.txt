@@ -9,7 +9,8 @@ add_library(kanegen_generator
 )
 add_library(kanegen::generator ALIAS kanegen_generator)
 target_include_directories(kanegen_generator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(kanegen_generator PUBLIC PkgConfig::GINAC fmt::fmt PRIVATE tomlplusplus::tomlplusplus)
+# the runtime (permissive) for its atomic file writes
+target_link_libraries(kanegen_generator PUBLIC PkgConfig::GINAC fmt::fmt kanegen::runtime PRIVATE tomlplusplus::tomlplusplus)
 
 # generate + compile + load a model file at run time (CLI, tests, benchmarks)
 set(KANEGEN_JIT_CXX "${CMAKE_CXX_COMPILER}" CACHE STRING "compiler kanegen uses to build models at run time")

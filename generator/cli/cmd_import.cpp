@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "commands.h"
+#include "kanegen/atomic_file.h"
 #include "kanegen/gen/autolev.h"
 #include "kanegen/gen/pipeline.h"
 #include "kanegen/gen/spec.h"
@@ -29,7 +30,7 @@ void add_import_command(CLI::App& app) {
     gen::build_system(spec);
     std::string out = o->out;
     if (out.empty()) out = o->listing.substr(0, o->listing.size() - 3) + ".toml";
-    gen::write_file_atomically(out, im.toml);
+    kanegen::write_file_atomically(out, im.toml);
     if (!o->quiet)
       for (const auto& w : im.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
     std::fprintf(stderr, "%s: %zu warnings; wrote %s\n", o->listing.c_str(), im.warnings.size(), out.c_str());

@@ -1,6 +1,8 @@
 #include <cstdio>
 #include "jit.h"
 
+#include "kanegen/atomic_file.h"
+
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -99,7 +101,7 @@ std::shared_ptr<ModelLibrary> compile_and_load(const gen::GeneratedCode& code, c
     // compile into a unique temporary, then rename: concurrent runs never see a partial library
     std::string stem = fmt::format("{}-{}.{}", name, code.hash, getpid());
     fs::path src = dir / (stem + ".cpp"), tmp = dir / (stem + ".so"), log = dir / (stem + ".log");
-    gen::write_file_atomically(src.string(), code.source);
+    kanegen::write_file_atomically(src.string(), code.source);
     std::vector<std::string> argv = {compiler};
     argv.insert(argv.end(), flags.begin(), flags.end());
     for (const std::string& a : {"-I" + include, src.string(), std::string("-o"), tmp.string()}) argv.push_back(a);

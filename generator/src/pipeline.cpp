@@ -1,5 +1,7 @@
 #include "kanegen/gen/pipeline.h"
 
+#include "kanegen/atomic_file.h"
+
 #include "kanegen/gen/autolev.h"
 
 #include <chrono>
@@ -7,7 +9,6 @@
 #include <filesystem>
 #include <fstream>
 
-#include <unistd.h>
 
 #include <fmt/format.h>
 
@@ -56,27 +57,6 @@ GeneratedModel generate_model(const std::string& model_path, const std::string& 
   g.derive_seconds += parse_s;
   g.warnings = warnings;
   return g;
-}
-
-void write_file_atomically(const std::string& path, const std::string& text) {
-  // a temporary unique to this process, in the same folder (rename is atomic there)
-  std::string tmp = fmt::format("{}.partial.{}", path, static_cast<long>(::getpid()));
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) throw std::runtime_error(fmt::format("{}: cannot write", path));
-    f << text;
-    f.close();
-    if (!f) {
-      std::remove(tmp.c_str());
-      throw std::runtime_error(fmt::format("{}: cannot write", path));
-    }
-  }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error(fmt::format("{}: cannot write ({})", path, ec.message()));
-  }
 }
 
 void write_generated(const GeneratedModel& g, const std::string& dir, const std::string& depfile) {

@@ -99,6 +99,7 @@ Objective::Objective(MatchSpec spec, const Model& model) : spec_(std::move(spec)
   if (const simulate::Value* t = base_.find("events.t_end_s"); t && t->is_number()) t_end_ = t->number;
   score_ = read_score(spec_.score);
   check_needs(score_, spec_);
+  penalty_columns_ = needs(score_).simulated_channels;
   for (const TrialSpec& t : spec_.trials) trials_.push_back(load_trial(t, spec_));
   const long fitted = std::count_if(spec_.trials.begin(), spec_.trials.end(), [](const TrialSpec& t) { return t.fitted; });
   for (const ParameterSpec& p : spec_.parameters) {
@@ -157,7 +158,9 @@ Comparison Objective::compare(const simulate::SimulationResult& r, const TrialDa
   }
   c.simulated_scalars = simulated_scalars(r);
   c.recorded_scalars = d.scalars;
+  // the columns penalties read, not every column
   for (std::size_t ic = 1; ic < r.columns.size(); ++ic) {
+    if (!penalty_columns_.count(r.columns[ic])) continue;
     Series s;
     for (const auto& row : r.rows) {
       s.t.push_back(row[it]);

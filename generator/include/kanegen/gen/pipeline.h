@@ -37,7 +37,4 @@ GeneratedModel generate_model_from_spec(const ModelSpec& spec, const std::string
 // error leaves no partial output
 void write_generated(const GeneratedModel& model, const std::string& dir, const std::string& depfile = "");
 
-// write text to path atomically (temporary + rename); throws std::runtime_error
-void write_file_atomically(const std::string& path, const std::string& text);
-
 }  // namespace kanegen::gen

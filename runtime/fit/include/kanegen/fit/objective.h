@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <map>
+#include <set>
 #include <memory>
 #include <string>
 #include <utility>
@@ -69,6 +70,7 @@ class Objective {
   const Model& model_;
   simulate::ScenarioFile base_;  // the scenario with the match's sets
   ScoreDefinition score_;
+  std::set<std::string> penalty_columns_;  // simulated channels the score reads beyond the compared ones
   std::vector<TrialData> trials_;
   std::vector<double> lower_, upper_, start_;
   double t_end_ = 1.0;     // the scenario's events.t_end_s, for grading failures
