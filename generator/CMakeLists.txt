@@ -33,6 +33,8 @@ add_executable(kanegen
   cli/cmd_compare.cpp
   cli/cmd_run.cpp
   cli/cmd_match.cpp
+  cli/cmd_residuals.cpp
+  cli/loaded_match.cpp
   cli/cmd_synthesize.cpp
   cli/cmd_recording.cpp
   cli/cmd_scale.cpp

@@ -10,6 +10,7 @@
 
 #include "commands.h"
 #include "jit.h"
+#include "loaded_match.h"
 #include "kanegen/fit/match_output.h"
 #include "kanegen/fit/objective.h"
 #include "kanegen/fit/score_json.h"
@@ -22,21 +23,6 @@
 
 namespace kanegen::cli {
 namespace {
-
-// the match file read, its scenario's model generated and loaded
-struct LoadedMatch {
-  RunnableModel model;
-  std::unique_ptr<fit::Objective> objective;
-};
-
-LoadedMatch load(const std::string& path, const std::vector<std::string>& sets, const std::vector<std::string>& match_sets) {
-  fit::MatchSpec spec = fit::load_match(path, match_sets, sets);
-  LoadedMatch m;
-  simulate::ScenarioFile scenario = simulate::ScenarioFile::load(spec.scenario);
-  m.model = load_runnable_model(simulate::scenario_model(scenario).file);
-  m.objective = std::make_unique<fit::Objective>(std::move(spec), *m.model.model);
-  return m;
-}
 
 // the best point's largest score components, for the progress line
 std::string largest_components(const fit::Objective& o, const std::vector<double>& x) {
@@ -64,7 +50,7 @@ struct MatchOptions {
 
 // rank 0 (or the only process): the optimiser, its progress and the output folder
 void optimise_and_write(const MatchOptions& o, fit::IslandRunner& runner) {
-  LoadedMatch m = load(o.match, o.sets, o.match_sets);
+  LoadedMatch m = load_match_and_model(o.match, o.sets, o.match_sets);
   fit::OptimiserSpec os = m.objective->spec().optimiser;
   if (o.budget > 0) os.budget = o.budget;
   if (o.seed >= 0) os.seed = static_cast<unsigned>(o.seed);
@@ -93,7 +79,7 @@ void run_mpi(const MatchOptions& o) {
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   try {
     if (rank > 0) {
-      LoadedMatch m = load(o.match, o.sets, o.match_sets);
+      LoadedMatch m = load_match_and_model(o.match, o.sets, o.match_sets);
       const fit::Problem p = m.objective->problem();
       fit::register_problem(p.name, std::make_shared<fit::Problem>(p));
       fit::mpi_worker_loop();
@@ -144,7 +130,7 @@ void add_match_command(CLI::App& app) {
   sc->add_option("--set", s->sets, "name=value: a number of the scenario")->take_all();
   sc->add_option("--match-set", s->match_sets, "name=value: a value of the match file")->take_all();
   sc->callback([s]() {
-    LoadedMatch m = load(s->match, s->sets, s->match_sets);
+    LoadedMatch m = load_match_and_model(s->match, s->sets, s->match_sets);
     const fit::Objective& obj = *m.objective;
     nlohmann::ordered_json j;
     const std::vector<double> x = obj.problem().start;

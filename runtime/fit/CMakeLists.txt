@@ -27,6 +27,7 @@ kanegen_runtime_library(match
   src/match_output.cpp
   src/synthetic.cpp
   src/subject_scale.cpp
+  src/residuals.cpp
 )
 target_link_libraries(kanegen_match PUBLIC kanegen::fit kanegen::data kanegen::simulate kanegen::signal Pagmo::pagmo
   PRIVATE fmt::fmt nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)

@@ -131,7 +131,7 @@ void parameters(const Value& list, const simulate::ScenarioFile& scenario, std::
 
 OptimiserSpec optimiser(const Table& t) {
   t.only({"algorithm", "population", "islands", "generations_per_round", "budget", "seed", "restart_after", "polish",
-          "polish_budget", "target"});
+          "polish_budget", "target", "sigma0", "first_population", "start_spread"});
   OptimiserSpec o;
   o.algorithm = t.string_or("algorithm", o.algorithm);
   const char* known[] = {"sga", "cmaes", "sade", "de1220", "pso_gen", "simulated_annealing"};
@@ -155,6 +155,16 @@ OptimiserSpec optimiser(const Table& t) {
   if (!o.polish.empty() && o.polish != "compass_search") t.error("polish", "polish must be \"compass_search\"");
   o.polish_budget = static_cast<long>(whole("polish_budget", static_cast<double>(o.polish_budget), 1));
   o.target = t.number_or("target", 0.0);
+  o.sigma0 = t.number_or("sigma0", o.sigma0);
+  if (t.has("sigma0") && o.algorithm != "cmaes") t.error("sigma0", "sigma0 is a setting of cmaes only");
+  if (!(o.sigma0 > 0 && o.sigma0 <= 1)) t.error("sigma0", "sigma0 must be in (0, 1] (a fraction of each range)");
+  o.first_population = t.string_or("first_population", o.first_population);
+  if (o.first_population != "uniform" && o.first_population != "around_start")
+    t.error("first_population", "first_population must be \"uniform\" or \"around_start\"");
+  o.start_spread = t.number_or("start_spread", o.start_spread);
+  if (t.has("start_spread") && o.first_population != "around_start")
+    t.error("start_spread", "start_spread needs first_population = \"around_start\"");
+  if (!(o.start_spread > 0 && o.start_spread <= 1)) t.error("start_spread", "start_spread must be in (0, 1] (a fraction of each range)");
   return o;
 }
 

@@ -14,6 +14,7 @@
 #include <mutex>
 #include <sstream>
 #include <stdexcept>
+#include <random>
 #include <thread>
 
 #include <boost/archive/binary_iarchive.hpp>
@@ -111,7 +112,7 @@ class ThreadRunner : public IslandRunner {
 // between calls where pagmo's serialisation keeps it (cmaes, sade; sga has none)
 pagmo::algorithm make_algorithm(const OptimiserSpec& o, unsigned seed, std::size_t dim) {
   const unsigned g = o.generations_per_round;
-  if (o.algorithm == "cmaes") return pagmo::algorithm{pagmo::cmaes(g, -1, -1, -1, -1, 0.3, 0.0, 0.0, true, true, seed)};
+  if (o.algorithm == "cmaes") return pagmo::algorithm{pagmo::cmaes(g, -1, -1, -1, -1, o.sigma0, 0.0, 0.0, true, true, seed)};
   if (o.algorithm == "sga")
     return pagmo::algorithm{pagmo::sga(g, .90, 1., 0.02, 1., 2u, "exponential", "polynomial", "tournament", seed)};
   if (o.algorithm == "sade") return pagmo::algorithm{pagmo::sade(g, 2u, 1u, 0.0, 0.0, true, seed)};
@@ -182,18 +183,31 @@ std::string read_all(const std::string& path) {
   return ss.str();
 }
 
+// a point about `start`: normal with spread x each range as standard deviation, clipped to the bounds
+std::vector<double> around(const std::vector<double>& start, const Problem& p, double spread,
+                           pagmo::detail::random_engine_type& rng) {
+  std::normal_distribution<double> normal(0.0, 1.0);
+  std::vector<double> x(start.size());
+  for (std::size_t k = 0; k < x.size(); ++k)
+    x[k] = std::clamp(start[k] + spread * (p.upper[k] - p.lower[k]) * normal(rng), p.lower[k], p.upper[k]);
+  return x;
+}
+
 // the first islands: populations seeded from the seed and the island's index, the first
-// individual of island 0 the start point; created in parallel (each one population's simulations)
+// individual of island 0 the start point, the others uniform in the bounds or about the start;
+// created in parallel (each one population's simulations)
 std::vector<std::string> first_islands(const std::string& key, const Problem& p, const OptimiserSpec& o,
                                        const std::vector<double>& start) {
   std::vector<std::string> out(o.islands);
+  const bool about_start = o.first_population == "around_start";
   in_threads(o.islands, [&](std::size_t i) {
     const pagmo::problem prob{PagmoProblem{key}};
     const unsigned seed = o.seed * 1000u + static_cast<unsigned>(i);
     pagmo::population pop(prob, 0u, seed + 500u);
     pagmo::detail::random_engine_type rng(seed + 250u);
     if (i == 0) pop.push_back(start);
-    while (pop.size() < o.population) pop.push_back(pagmo::random_decision_vector(prob, rng));
+    while (pop.size() < o.population)
+      pop.push_back(about_start ? around(start, p, o.start_spread, rng) : pagmo::random_decision_vector(prob, rng));
     out[i] = pack(make_algorithm(o, seed, p.lower.size()), pop);
   });
   return out;

@@ -83,8 +83,8 @@ void solve_clearance(const Simulation& s, const InitialSpec::Clearance& c, std::
                                     c.max_abs_angle / kDeg, a.name));
 }
 
-// the body moved so that the ground element is at its height (0: touching) and one element at a
-// horizontal position
+// the body moved so that the lowest of the ground elements is at the ground height (0: touching)
+// and one element at a horizontal position
 void place_on_ground(const Simulation& s, std::vector<double>& q, const std::vector<double>& u, Outputs& e) {
   const InitialSpec& in = s.initial;
   if (in.horizontal_element >= 0) {
@@ -94,10 +94,13 @@ void place_on_ground(const Simulation& s, std::vector<double>& q, const std::vec
   }
   q[in.vertical_coordinate] = 0.0;
   e.run(q, u);
-  q[in.vertical_coordinate] = in.ground_height - e.y[s.contacts[in.ground_element].outputs[1]];
+  int lowest = in.ground_elements.front();
+  for (int i : in.ground_elements)
+    if (e.y[s.contacts[i].outputs[1]] < e.y[s.contacts[lowest].outputs[1]]) lowest = i;
+  q[in.vertical_coordinate] = in.ground_height - e.y[s.contacts[lowest].outputs[1]];
   e.run(q, u);
   // the root coordinates translate the whole body (coefficient 1): checked
-  if (std::fabs(e.y[s.contacts[in.ground_element].outputs[1]] - in.ground_height) > 1e-9 ||
+  if (std::fabs(e.y[s.contacts[lowest].outputs[1]] - in.ground_height) > 1e-9 ||
       (in.horizontal_element >= 0 &&
        std::fabs(e.y[s.contacts[in.horizontal_element].outputs[0]] - in.horizontal_position) > 1e-9))
     throw ScenarioError(fmt::format("{}: initial state: '{}' and '{}' do not translate the whole body",

@@ -431,7 +431,9 @@ class Resolver {
       const Table g = t.table("ground");
       g.only({"element", "height_m", "vertical_coordinate", "horizontal_element", "horizontal_coordinate",
               "horizontal_position_m"});
-      in.ground_element = contact(g.string("element"), g.need("element").at);
+      for (const std::string& name : g.strings("element")) in.ground_elements.push_back(contact(name, g.need("element").at));
+      if (in.ground_elements.empty()) g.error("element", "element must name at least one contact element");
+      in.ground_element = in.ground_elements.front();
       in.ground_height = g.number_or("height_m", 0.0);
       if (!(in.ground_height >= 0)) g.error("height_m", "height_m must be >= 0");
       in.vertical_coordinate = coordinate(g.string("vertical_coordinate"), g.need("vertical_coordinate").at);

@@ -14,8 +14,9 @@ target_compile_definitions(kanegen_fit_test PRIVATE KANEGEN_DOCS_DIR="${PROJECT_
 gtest_discover_tests(kanegen_fit_test TEST_PREFIX "fit.")
 
 # the match library: the optimiser on closed-form problems (determinism, checkpoint and resume)
-add_executable(kanegen_match_test optimiser_test.cpp)
+add_executable(kanegen_match_test optimiser_test.cpp match_file_test.cpp residuals_test.cpp)
 target_link_libraries(kanegen_match_test PRIVATE kanegen::match GTest::gtest_main)
+target_compile_definitions(kanegen_match_test PRIVATE KANEGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(kanegen_match_test TEST_PREFIX "match.")
 
 # the hopper twin experiment as a user runs it: score below 1 %, the hidden numbers recovered, and a

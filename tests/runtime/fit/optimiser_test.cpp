@@ -1,12 +1,14 @@
 // the lockstep island optimiser (runtime/fit/optimiser.h) on closed-form problems: every algorithm
 // finds the minimum of a shifted sphere; two runs with the same seed and islands give the same
-// result; a run stopped and resumed from its checkpoint ends where the uninterrupted run does
+// result; a run stopped and resumed from its checkpoint ends where the uninterrupted run does; the
+// first populations about the start point and CMA-ES's first step follow their settings
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <mutex>
 
 #include "kanegen/fit/optimiser.h"
 
@@ -76,6 +78,79 @@ TEST(Optimiser, ResumedRunEndsWhereTheUninterruptedOneDoes) {
   EXPECT_EQ(resumed.evaluations, whole.evaluations);
   EXPECT_EQ(resumed.rounds, whole.rounds);
   std::filesystem::remove(ck);
+}
+
+// the points a run evaluates, in the order they came
+struct Recorder {
+  std::mutex mutex;
+  std::vector<std::vector<double>> points;
+  Problem wrap(Problem p) {
+    auto f = p.fitness;
+    p.fitness = [this, f](const std::vector<double>& x) {
+      std::lock_guard<std::mutex> lock(mutex);
+      points.push_back(x);
+      return f(x);
+    };
+    return p;
+  }
+};
+
+// the root mean square distance from `c` per coordinate, over the points [from, to)
+double rms_spread(const std::vector<std::vector<double>>& pts, std::size_t from, std::size_t to, const std::vector<double>& c) {
+  double s = 0;
+  for (std::size_t i = from; i < to; ++i)
+    for (std::size_t k = 0; k < c.size(); ++k) s += (pts[i][k] - c[k]) * (pts[i][k] - c[k]);
+  return std::sqrt(s / ((to - from) * c.size()));
+}
+
+// around_start: the first populations are normal about the start with start_spread x range (4 here)
+// as standard deviation, clipped to the bounds; uniform ones spread over the whole box
+TEST(Optimiser, FirstPopulationsAboutTheStart) {
+  auto runner = thread_runner();
+  for (const double spread : {0.02, 0.05}) {
+    Recorder rec;
+    OptimiserSpec o = spec("cmaes", 1);
+    o.population = 40;
+    o.first_population = "around_start";
+    o.start_spread = spread;
+    Problem p = rec.wrap(sphere("sphere around " + std::to_string(spread)));
+    p.start = {0.1, -0.4, 0.5, 0.0, 0.2};
+    optimise(p, o, "", false, *runner, nullptr);
+    ASSERT_GE(rec.points.size(), 80u);
+    for (std::size_t i = 0; i < 80; ++i)
+      for (std::size_t k = 0; k < 5; ++k) EXPECT_LE(std::fabs(rec.points[i][k] - p.start[k]), 6 * spread * 4) << i;
+    // 79 draws x 5 coordinates (one individual is the start itself): the spread within 20 %
+    EXPECT_NEAR(rms_spread(rec.points, 0, 80, p.start) / std::sqrt(79.0 / 80.0), spread * 4, 0.2 * spread * 4);
+  }
+  Recorder rec;
+  OptimiserSpec o = spec("cmaes", 1);
+  o.population = 40;
+  Problem p = rec.wrap(sphere("sphere uniform"));
+  optimise(p, o, "", false, *runner, nullptr);
+  // uniform in [-2, 2]: 4 / sqrt(12) = 1.155 about the centre
+  EXPECT_NEAR(rms_spread(rec.points, 0, 80, std::vector<double>(5, 0.0)), 1.155, 0.15);
+}
+
+// CMA-ES's first generation is drawn about its mean (the best of the first population) with
+// sigma0 x range as standard deviation
+TEST(Optimiser, CmaesFirstStepIsSigma0OfTheRange) {
+  auto runner = thread_runner();
+  for (const double sigma0 : {0.01, 0.05}) {
+    Recorder rec;
+    OptimiserSpec o = spec("cmaes", 2 * 40 + 1);
+    o.population = 40;
+    o.islands = 1;
+    o.sigma0 = sigma0;
+    Problem p = rec.wrap(sphere("sphere sigma " + std::to_string(sigma0)));
+    optimise(p, o, "", false, *runner, nullptr);
+    ASSERT_GE(rec.points.size(), 80u);
+    const auto f = sphere("").fitness;
+    std::size_t best = 0;
+    for (std::size_t i = 0; i < 40; ++i)
+      if (f(rec.points[i]) < f(rec.points[best])) best = i;
+    const std::vector<double> mean = rec.points[best];
+    EXPECT_NEAR(rms_spread(rec.points, 40, 80, mean), sigma0 * 4, 0.2 * sigma0 * 4) << sigma0;
+  }
 }
 
 }  // namespace

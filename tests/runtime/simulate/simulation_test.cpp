@@ -59,6 +59,48 @@ TEST(InitialState, ForefootPointsForwardOverAPostureGrid) {
   EXPECT_GT(refused, 0);
 }
 
+// with element = ["mtp", "heel"] the lowest of the two touches: postures that tilt the heel below
+// the MTP (dorsiflexed ankles) land on the heel instead of being refused, the others as before
+TEST(InitialState, LowestOfSeveralGroundElementsTouches) {
+  const std::string path = ::testing::TempDir() + "/heel_or_mtp.toml";
+  {
+    std::FILE* f = std::fopen(path.c_str(), "w");
+    ASSERT_NE(f, nullptr);
+    std::fprintf(f, "format = \"kanegen.scenario/1\"\ninclude = [\"%s/drop_jump.toml\"]\n"
+                    "[initial.ground]\nelement = [\"mtp\", \"heel\"]\n", testing::kThesis.c_str());
+    std::fclose(f);
+  }
+  testing::Scenario either(kanegen_model_drop_jump_compliant(), path);
+  auto mtp_only = testing::compliant();
+  int on_heel = 0, on_mtp = 0;
+  for (double knee : {10.0, 20.0, 40.0})
+    for (double ankle : {-10.0, -5.0, 15.0, 35.0}) {
+      for (testing::Scenario* s : {&either, mtp_only.get()}) {
+        s->file.set_number("initial.joint_angles_deg.knee", knee);
+        s->file.set_number("initial.joint_angles_deg.ankle", ankle);
+        s->resolve();
+      }
+      SCOPED_TRACE(::testing::Message() << "knee " << knee << " ankle " << ankle);
+      const ModelState st = initial_state(either.sim);
+      SimulationRhs rhs(either.sim);
+      std::vector<biomech::PointState> ps(3);
+      rhs.points(0.0, state_vector(rhs, either.model, st, 0.0).data(), ps);
+      EXPECT_NEAR(std::min(ps[1].z, ps[2].z), 0.0, 1e-12);  // the lower of MTP and heel on the ground
+      EXPECT_GE(std::max(ps[1].z, ps[2].z), 0.0);
+      EXPECT_NEAR(ps[0].z - ps[1].z, 0.003, 1e-12);         // the toe clearance from the MTP as before
+      if (ps[2].z < ps[1].z) {
+        ++on_heel;
+        EXPECT_THROW(initial_state(mtp_only->sim), ScenarioError);  // the MTP alone puts the heel below
+      } else {
+        ++on_mtp;
+        const ModelState base = initial_state(mtp_only->sim);
+        for (std::size_t i = 0; i < st.q.size(); ++i) EXPECT_EQ(st.q[i], base.q[i]) << i;
+      }
+    }
+  EXPECT_GT(on_heel, 0);
+  EXPECT_GT(on_mtp, 0);
+}
+
 TEST(SimulationRhs, ContactForcesZeroAboveGround) {
   const auto s = testing::compliant();
   const Model& m = s->model;

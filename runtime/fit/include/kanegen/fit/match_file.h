@@ -58,6 +58,11 @@ struct OptimiserSpec {
   std::string polish;               // "" or "compass_search": a local search from the best at the end
   long polish_budget = 200;         // simulations of the polish
   double target = 0;                // stop when the best score reaches it (0: run the budget)
+  double sigma0 = 0.3;              // cmaes: the first step, a fraction of each coordinate's range
+  // the first populations: "uniform" in the bounds, or "around_start": normal about the start point
+  // with start_spread x each coordinate's range as standard deviation, clipped to the bounds
+  std::string first_population = "uniform";
+  double start_spread = 0.1;
 };
 
 struct MatchSpec {

@@ -92,7 +92,8 @@ struct InitialSpec {
   Location at;                     // the [initial] table, for messages
   std::vector<std::pair<int, double>> q, u;                   // model index, value
   std::vector<std::pair<int, double>> joint_angle, joint_rate;  // joint index, anatomical rad, rad/s
-  int ground_element = -1;         // element placed at ground_height (-1: no placement)
+  int ground_element = -1;         // the first of ground_elements, the clearances' reference (-1: no placement)
+  std::vector<int> ground_elements;  // the lowest of these is placed at ground_height
   double ground_height = 0;        // m: 0 touching, > 0 a drop from that height
   int vertical_coordinate = -1;    // coordinate moving the whole body vertically
   int horizontal_element = -1, horizontal_coordinate = -1;
