@@ -34,7 +34,9 @@ add_executable(kanegen
   cli/cmd_run.cpp
   cli/cmd_match.cpp
   cli/cmd_residuals.cpp
-  cli/loaded_match.cpp
+  cli/cmd_diagnose.cpp
+  cli/diagnosis.cpp
+  cli/match_runner.cpp
   cli/cmd_synthesize.cpp
   cli/cmd_recording.cpp
   cli/cmd_scale.cpp

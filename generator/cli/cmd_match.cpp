@@ -10,7 +10,7 @@
 
 #include "commands.h"
 #include "jit.h"
-#include "loaded_match.h"
+#include "match_runner.h"
 #include "kanegen/fit/match_output.h"
 #include "kanegen/fit/objective.h"
 #include "kanegen/fit/score_json.h"
@@ -23,52 +23,6 @@
 
 namespace kanegen::cli {
 namespace {
-
-// the best point's largest score components, for the progress line
-std::string largest_components(const fit::Objective& o, const std::vector<double>& x) {
-  std::size_t first = 0;
-  while (!o.spec().trials[first].fitted) ++first;
-  const fit::TrialEvaluation e = o.evaluate(x, first);
-  if (e.failed) return "failed: " + e.error;
-  std::vector<std::pair<double, std::string>> parts;
-  for (const fit::ComponentValue& c : e.score.root.of) parts.emplace_back(c.value, c.name);
-  std::sort(parts.rbegin(), parts.rend());
-  std::string s;
-  for (std::size_t i = 0; i < std::min<std::size_t>(3, parts.size()); ++i)
-    s += fmt::format("{}{} {:.2f}", i ? ", " : "", parts[i].second, parts[i].first);
-  if (e.score.penalty > 0) s += fmt::format("; penalties {:.2f}", e.score.penalty);
-  return s;
-}
-
-struct MatchOptions {
-  std::string match, out;
-  long budget = 0;
-  long seed = -1, islands = 0;
-  bool resume = false, quiet = false, mpi = false;
-  std::vector<std::string> sets, match_sets;
-};
-
-// rank 0 (or the only process): the optimiser, its progress and the output folder
-void optimise_and_write(const MatchOptions& o, fit::IslandRunner& runner) {
-  LoadedMatch m = load_match_and_model(o.match, o.sets, o.match_sets);
-  fit::OptimiserSpec os = m.objective->spec().optimiser;
-  if (o.budget > 0) os.budget = o.budget;
-  if (o.seed >= 0) os.seed = static_cast<unsigned>(o.seed);
-  if (o.islands > 0) os.islands = static_cast<unsigned>(o.islands);
-  std::filesystem::create_directories(o.out);
-  const fit::Objective& obj = *m.objective;
-  auto report = [&](const fit::RoundReport& r) {
-    if (o.quiet) return;
-    fmt::print("round {:4}: {:6} simulations, best {:.4f} ({}), {:.1f} simulations/s, ETA {:.0f} s\n", r.round,
-               r.evaluations, r.best, largest_components(obj, r.best_x), r.evaluations_per_s, r.eta_s);
-    std::fflush(stdout);
-  };
-  const fit::OptimiserResult r = fit::optimise(obj.problem(), os, o.out + "/checkpoint.bin", o.resume, runner, report);
-  const long failed = obj.failures();
-  fit::write_match_outputs(obj, r, o.out);
-  fmt::print("{}: best score {:.4f} after {} simulations ({} failed) in {} rounds; wrote {}/score.json, best.toml\n",
-             o.match, r.best, r.evaluations, failed, r.rounds, o.out);
-}
 
 #ifdef KANEGEN_WITH_MPI
 // under mpirun: rank 0 optimises with the islands on the other ranks, which evolve what it sends.

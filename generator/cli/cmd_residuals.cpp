@@ -18,7 +18,7 @@
 #include "kanegen/atomic_file.h"
 #include "kanegen/fit/residuals.h"
 #include "kanegen/fit/score_file.h"
-#include "loaded_match.h"
+#include "match_runner.h"
 
 namespace kanegen::cli {
 namespace {
@@ -89,10 +89,19 @@ nlohmann::ordered_json at_bounds(const fit::MatchSpec& m) {
 
 void run(const Opts& o) {
   LoadedMatch m = load_match_and_model(o.match, o.sets, o.match_sets);
-  const fit::Objective& obj = *m.objective;
+  const std::string text = residuals_json(*m.objective, o.phases, o.bands, o.states, o.top).dump(2) + "\n";
+  if (o.out.empty()) fmt::print("{}", text);
+  else write_file_atomically(o.out, text);
+}
+
+}  // namespace
+
+nlohmann::ordered_json residuals_json(const fit::Objective& obj, const std::vector<std::string>& phases,
+                                      const std::string& bands, const std::vector<std::string>& state_patterns,
+                                      std::size_t top) {
   const fit::ScoreDefinition def = fit::read_score(obj.spec().score);
   fit::ResidualOptions ro;
-  for (const signal::Band& b : signal::parse_bands(o.bands)) ro.bands.push_back(b);
+  for (const signal::Band& b : signal::parse_bands(bands)) ro.bands.push_back(b);
   nlohmann::ordered_json j;
   j["at_bounds"] = at_bounds(obj.spec());
   const std::vector<double> x = obj.problem().start;
@@ -105,13 +114,13 @@ void run(const Opts& o) {
       j["trials"][e.trial] = t;
       continue;
     }
-    ro.phases = phases_of(o.phases, e.result);
+    ro.phases = phases_of(phases, e.result);
     std::map<std::string, fit::Series> states;
     for (std::size_t c = 1; c < e.result.columns.size(); ++c) {
       const std::string& name = e.result.columns[c];
-      const bool wanted = o.states.empty() || std::any_of(o.states.begin(), o.states.end(), [&](const std::string& p) {
-                            return fnmatch(p.c_str(), name.c_str(), 0) == 0;
-                          });
+      const bool wanted = state_patterns.empty() ||
+                          std::any_of(state_patterns.begin(), state_patterns.end(),
+                                      [&](const std::string& p) { return fnmatch(p.c_str(), name.c_str(), 0) == 0; });
       if (wanted) states[name] = column_of(e.result, c);
     }
     const fit::ResidualReport rep = fit::analyse_residuals(def, e.score, e.comparison, states, ro);
@@ -122,15 +131,11 @@ void run(const Opts& o) {
     t["active_penalties"] = active;
     t["phases"] = nlohmann::ordered_json::array();
     for (const fit::PhaseSpec& p : ro.phases) t["phases"].push_back({{"name", p.name}, {"from_s", p.from_s}, {"to_s", p.to_s}});
-    t.update(fit::to_json(rep, o.top));
+    t.update(fit::to_json(rep, top));
     j["trials"][e.trial] = t;
   }
-  const std::string text = j.dump(2) + "\n";
-  if (o.out.empty()) fmt::print("{}", text);
-  else write_file_atomically(o.out, text);
+  return j;
 }
-
-}  // namespace
 
 void add_residuals_command(CLI::App& app) {
   auto o = std::make_shared<Opts>();

@@ -13,6 +13,7 @@ void add_compare_command(CLI::App& app);
 void add_run_command(CLI::App& app);
 void add_match_command(CLI::App& app);
 void add_residuals_command(CLI::App& app);
+void add_diagnose_command(CLI::App& app);
 void add_synthesize_command(CLI::App& app);
 void add_recording_command(CLI::App& app);
 void add_scale_command(CLI::App& app);

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   kanegen::cli::add_run_command(app);
   kanegen::cli::add_match_command(app);
   kanegen::cli::add_residuals_command(app);
+  kanegen::cli::add_diagnose_command(app);
   kanegen::cli::add_synthesize_command(app);
   kanegen::cli::add_eval_command(app);
   kanegen::cli::add_import_command(app);

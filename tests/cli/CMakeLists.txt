@@ -6,3 +6,11 @@ target_compile_definitions(kanegen_cli_tests PRIVATE KANEGEN_EXE="$<TARGET_FILE:
   KANEGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(kanegen_cli_tests kanegen)
 gtest_discover_tests(kanegen_cli_tests PROPERTIES ENVIRONMENT "KANEGEN_CACHE_DIR=${CMAKE_BINARY_DIR}/model-cache")
+
+# the diagnosis suite's small version (examples/diagnosis): the hidden mechanism named, nothing
+# named in the null case, resumed to the same result
+add_test(NAME examples_diagnosis
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/diagnosis_test.sh $<TARGET_FILE:kanegen> ${PROJECT_SOURCE_DIR}
+    ${CMAKE_CURRENT_BINARY_DIR}/diagnosis)
+set_tests_properties(examples_diagnosis PROPERTIES ENVIRONMENT "KANEGEN_CACHE_DIR=${CMAKE_BINARY_DIR}/model-cache"
+  TIMEOUT 900)

@@ -1,0 +1,67 @@
+// a match file read, with its scenario's model generated and loaded, and a match run (match_runner.h)
+#include "match_runner.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "kanegen/fit/match_output.h"
+
+namespace kanegen::cli {
+namespace {
+
+// the best point's largest score components, for the progress line
+std::string largest_components(const fit::Objective& o, const std::vector<double>& x) {
+  std::size_t first = 0;
+  while (!o.spec().trials[first].fitted) ++first;
+  const fit::TrialEvaluation e = o.evaluate(x, first);
+  if (e.failed) return "failed: " + e.error;
+  std::vector<std::pair<double, std::string>> parts;
+  for (const fit::ComponentValue& c : e.score.root.of) parts.emplace_back(c.value, c.name);
+  std::sort(parts.rbegin(), parts.rend());
+  std::string s;
+  for (std::size_t i = 0; i < std::min<std::size_t>(3, parts.size()); ++i)
+    s += fmt::format("{}{} {:.2f}", i ? ", " : "", parts[i].second, parts[i].first);
+  if (e.score.penalty > 0) s += fmt::format("; penalties {:.2f}", e.score.penalty);
+  return s;
+}
+
+}  // namespace
+
+LoadedMatch load_match_and_model(const std::string& path, const std::vector<std::string>& sets,
+                                 const std::vector<std::string>& match_sets) {
+  fit::MatchSpec spec = fit::load_match(path, match_sets, sets);
+  LoadedMatch m;
+  simulate::ScenarioFile scenario = simulate::ScenarioFile::load(spec.scenario);
+  m.model = load_runnable_model(simulate::scenario_model(scenario).file);
+  m.objective = std::make_unique<fit::Objective>(std::move(spec), *m.model.model);
+  return m;
+}
+
+// rank 0 (or the only process): the optimiser, its progress and the output folder
+double optimise_and_write(const MatchOptions& o, fit::IslandRunner& runner) {
+  LoadedMatch m = load_match_and_model(o.match, o.sets, o.match_sets);
+  fit::OptimiserSpec os = m.objective->spec().optimiser;
+  if (o.budget > 0) os.budget = o.budget;
+  if (o.seed >= 0) os.seed = static_cast<unsigned>(o.seed);
+  if (o.islands > 0) os.islands = static_cast<unsigned>(o.islands);
+  std::filesystem::create_directories(o.out);
+  const fit::Objective& obj = *m.objective;
+  auto report = [&](const fit::RoundReport& r) {
+    if (o.quiet) return;
+    fmt::print("round {:4}: {:6} simulations, best {:.4f} ({}), {:.1f} simulations/s, ETA {:.0f} s\n", r.round,
+               r.evaluations, r.best, largest_components(obj, r.best_x), r.evaluations_per_s, r.eta_s);
+    std::fflush(stdout);
+  };
+  const fit::OptimiserResult r = fit::optimise(obj.problem(), os, o.out + "/checkpoint.bin", o.resume, runner, report);
+  const long failed = obj.failures();
+  fit::write_match_outputs(obj, r, o.out);
+  if (!o.silent)
+    fmt::print("{}: best score {:.4f} after {} simulations ({} failed) in {} rounds; wrote {}/score.json, best.toml\n",
+               o.match, r.best, r.evaluations, failed, r.rounds, o.out);
+  return r.best;
+}
+
+}  // namespace kanegen::cli

@@ -1,0 +1,46 @@
+// a match file read, with its scenario's model generated and loaded, and a match run to its output
+// folder (kanegen match, score, residuals, diagnose)
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "jit.h"
+#include "kanegen/fit/objective.h"
+#include "kanegen/fit/optimiser.h"
+
+namespace kanegen::cli {
+
+struct LoadedMatch {
+  RunnableModel model;
+  std::unique_ptr<fit::Objective> objective;
+};
+
+// sets: scenario "name=value" for every trial; match_sets: values of the match file
+LoadedMatch load_match_and_model(const std::string& path, const std::vector<std::string>& sets,
+                                 const std::vector<std::string>& match_sets);
+
+struct MatchOptions {
+  std::string match, out;
+  long budget = 0;                 // > 0: replaces the file's
+  long seed = -1, islands = 0;     // >= 0, > 0: replace the file's
+  bool resume = false, quiet = false, mpi = false;
+  bool silent = false;             // not even the closing line
+  std::vector<std::string> sets, match_sets;
+};
+
+// where the simulation at the match's start point differs from each trial's recording
+// (docs/residuals.md): phases "NAME=FROM:TO", bands "2-14,16-26", state column glob patterns (empty:
+// every column), the `top` cells (0: all); defined in cmd_residuals.cpp
+nlohmann::ordered_json residuals_json(const fit::Objective& objective, const std::vector<std::string>& phases,
+                                      const std::string& bands, const std::vector<std::string>& state_patterns,
+                                      std::size_t top);
+
+// the optimiser with its progress lines, then the output folder (docs/match-format.md); returns
+// the best score
+double optimise_and_write(const MatchOptions& o, fit::IslandRunner& runner);
+
+}  // namespace kanegen::cli

@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# The diagnosis suite's small version as a test (examples/diagnosis): a compliant knee hidden from
+# the rigid hopper is named, and nothing is named in the null case, against each case's truth.json
+# (which the engine never reads); the accepted candidate lowers the held-out score; a rerun resumes
+# from the files and gives the same diagnosis; kanegen residuals reads the base fit; a bad
+# diagnosis file is reported at its file:line:col.
+#   diagnosis_test.sh KANEGEN SOURCE_DIR WORK_DIR
+set -euo pipefail
+kanegen=$1 src=$2 work=$3
+rm -rf "$work"; mkdir -p "$work"
+"$src/examples/diagnosis/run" "$work/suite" "$kanegen" | tee "$work/suite.log" | tail -5
+cp "$work/suite/compliant_knee/diagnosis.json" "$work/first.json"
+"$src/examples/diagnosis/run" "$work/suite" "$kanegen" > /dev/null   # every step read back
+python3 - "$work" <<'PY'
+import json, sys
+w = sys.argv[1]
+for case in ("compliant_knee", "null"):
+    truth = json.load(open(f"{w}/suite/{case}/truth.json"))["mechanisms"]
+    d = json.load(open(f"{w}/suite/{case}/diagnosis.json"))
+    found = [a["mechanism"] for a in d["accepted"]]
+    assert sorted(found) == sorted(truth), f"{case}: found {found}, truth {truth}"
+    for r in d["rounds"]:
+        for c in r["candidates"]:
+            assert c["passed"] == (c["fit_improvement"] > c["fit_needed"] and c["held_out_improvement"] > c["held_out_needed"]), c
+    if truth:
+        assert d["after"]["held_out_mean"] < d["before"]["held_out_mean"], "the held-out score did not fall"
+    print(f"{case}: found {found or 'nothing'} (truth {truth or 'nothing'}); held out "
+          f"{d['before']['held_out_mean']:.3f} -> {d['after']['held_out_mean']:.3f} %")
+a = json.load(open(f"{w}/first.json"))
+b = json.load(open(f"{w}/suite/compliant_knee/diagnosis.json"))
+assert a == b, "the resumed diagnosis differs"
+PY
+base=$work/suite/compliant_knee/base/seed_1
+"$kanegen" residuals "$work/suite/compliant_knee/match.toml" --match-set "scenario=$base/best.toml" \
+  --phase impact=0:0.05 --phase rest=0.05:end -o "$work/where.json"
+python3 -c "import json; t = json.load(open('$work/where.json'))['trials']['trial_0']; assert t['cells'] and t['channels'], t"
+printf 'format = "kanegen.diagnosis/1"\nmatch = "m.toml"\nmechanisms = ["."]\ntrial_specific = ["initial.*"]\nseeds = [1]\n' > "$work/bad.toml"
+if "$kanegen" diagnose "$work/bad.toml" -o "$work/bad" 2> "$work/bad.log"; then echo "a bad diagnosis file was accepted"; exit 1; fi
+grep -q "bad.toml:5:9: diagnosis: give at least two seeds" "$work/bad.log" || { cat "$work/bad.log"; exit 1; }
+echo "diagnosis: both cases named right, resumed to the same result; residuals read; a bad file located"
