@@ -292,111 +292,138 @@ std::vector<Mechanism> load_mechanisms(const DiagnosisSpec& d) {
   return out;
 }
 
-void run_diagnosis(const DiagnosisSpec& d, const std::string& outdir, bool quiet) {
-  const std::string out = fs::absolute(outdir).lexically_normal().string();
-  fs::create_directories(out);
-  const std::vector<Mechanism> library = load_mechanisms(d);
-  auto say = [&](const std::string& s) {
-    if (!quiet) fmt::print("{}\n", s);
+namespace {
+
+// one diagnosis run: the base, then rounds of candidates, into diagnosis.json
+class Diagnosis {
+ public:
+  Diagnosis(const DiagnosisSpec& d, const std::string& outdir, bool quiet)
+      : d_(d), out_(fs::absolute(outdir).lexically_normal().string()), quiet_(quiet), library_(load_mechanisms(d)) {
+    fs::create_directories(out_);
+    j_["diagnosis"] = fs::absolute(d.file).string();
+    j_["rule"] = {{"fit", "base fit - candidate fit > spread + per_parameter x new numbers"},
+                  {"held_out", "mean held-out (base) - mean held-out (candidate) > spread"},
+                  {"spread", "max(min_spread, the range of the base fit over the seeds)"},
+                  {"per_parameter", d.rule.per_parameter}, {"min_spread", d.rule.min_spread},
+                  {"seeds", d.seeds}, {"fit_budget", d.fit_budget}, {"held_out_budget", d.held_out_budget}};
+  }
+
+  void run() {
+    base();
+    j_["rounds"] = Json::array();
+    j_["accepted"] = Json::array();
+    for (unsigned r = 1; r <= d_.max_rounds; ++r)
+      if (!round(r)) break;
+    j_["after"] = {{"fit", state_.assessed.fitted.score}, {"held_out_mean", state_.assessed.held_out_mean()},
+                   {"held_out", held_out_json(state_.assessed)}, {"fit_files", state_.assessed.fitted.out}};
+    j_["summary"] = summary_text(j_);
+    write_file_atomically(out_ + "/diagnosis.json", j_.dump(2) + "\n");
+    write_file_atomically(out_ + "/summary.txt", j_["summary"].get<std::string>());
+    fmt::print("{}", j_["summary"].get<std::string>());
+  }
+
+ private:
+  void say(const std::string& s) const {
+    if (!quiet_) fmt::print("{}\n", s);
     std::fflush(stdout);
-  };
-  Json j;
-  j["diagnosis"] = fs::absolute(d.file).string();
-  j["rule"] = {{"fit", "base fit - candidate fit > spread + per_parameter x new numbers"},
-               {"held_out", "mean held-out (base) - mean held-out (candidate) > spread"},
-               {"spread", "max(min_spread, the range of the base fit over the seeds)"},
-               {"per_parameter", d.rule.per_parameter}, {"min_spread", d.rule.min_spread},
-               {"seeds", d.seeds}, {"fit_budget", d.fit_budget}, {"held_out_budget", d.held_out_budget}};
+  }
 
-  // the base: one fit per seed (their spread), the best one's held-out refits
-  std::vector<Fit> seeds;
-  for (unsigned s : d.seeds) {
-    seeds.push_back(fit(d.match, fmt::format("{}/base/seed_{}", out, s), d.fit_budget, s, quiet));
-    say(fmt::format("base, seed {}: {:.4f} %", s, seeds.back().score));
+  // one fit per seed (their spread), the best one's held-out refits, the where-analysis
+  void base() {
+    std::vector<Fit> seeds;
+    for (unsigned s : d_.seeds) {
+      seeds.push_back(fit(d_.match, fmt::format("{}/base/seed_{}", out_, s), d_.fit_budget, s, quiet_));
+      say(fmt::format("base, seed {}: {:.4f} %", s, seeds.back().score));
+    }
+    const Fit best = *std::min_element(seeds.begin(), seeds.end(), [](const Fit& a, const Fit& b) { return a.score < b.score; });
+    double lo = best.score, hi = best.score;
+    for (const Fit& f : seeds) hi = std::max(hi, f.score);
+    spread_ = std::max(d_.rule.min_spread, hi - lo);
+    const fit::MatchSpec m = fit::load_match(d_.match);
+    state_.model = fs::absolute(simulate::scenario_model(simulate::ScenarioFile::load(m.scenario)).file).string();
+    state_.assessed = assess(best, d_, out_ + "/base", quiet_);
+    say(fmt::format("base: fit {:.4f} %, held out {:.4f} %, seed spread {:.4f}", best.score, state_.assessed.held_out_mean(), spread_));
+    j_["base"] = {{"model", state_.model}, {"fit", best.score}, {"seeds", Json::array()}, {"spread", spread_},
+                  {"held_out", held_out_json(state_.assessed)}, {"held_out_mean", state_.assessed.held_out_mean()}};
+    for (const Fit& f : seeds) j_["base"]["seeds"].push_back(f.score);
+    LoadedMatch where = load_match_and_model(best.match, {}, {fmt::format("scenario={}/best.toml", best.out)});
+    j_["where"] = residuals_json(*where.objective, d_.phases, "2-14,16-26", {}, 10);
+    j_["before"] = {{"fit", best.score}, {"held_out_mean", state_.assessed.held_out_mean()}};
   }
-  const auto best = std::min_element(seeds.begin(), seeds.end(), [](const Fit& a, const Fit& b) { return a.score < b.score; });
-  double lo = seeds.front().score, hi = lo;
-  for (const Fit& f : seeds) lo = std::min(lo, f.score), hi = std::max(hi, f.score);
-  const double spread = std::max(d.rule.min_spread, hi - lo);
-  State state;
-  {
-    const fit::MatchSpec m = fit::load_match(d.match);
-    state.model = fs::absolute(simulate::scenario_model(simulate::ScenarioFile::load(m.scenario)).file).string();
-  }
-  state.assessed = assess(*best, d, out + "/base", quiet);
-  say(fmt::format("base: fit {:.4f} %, held out {:.4f} %, seed spread {:.4f}", best->score, state.assessed.held_out_mean(), spread));
-  j["base"] = {{"model", state.model}, {"fit", best->score}, {"seeds", Json::array()}, {"spread", spread},
-               {"held_out", held_out_json(state.assessed)}, {"held_out_mean", state.assessed.held_out_mean()}};
-  for (const Fit& f : seeds) j["base"]["seeds"].push_back(f.score);
-  {
-    LoadedMatch where = load_match_and_model(best->match, {}, {fmt::format("scenario={}/best.toml", best->out)});
-    j["where"] = residuals_json(*where.objective, d.phases, "2-14,16-26", {}, 10);
-  }
-  j["before"] = {{"fit", best->score}, {"held_out_mean", state.assessed.held_out_mean()}};
-  j["rounds"] = Json::array();
-  j["accepted"] = Json::array();
 
-  std::set<std::string> done;
-  for (unsigned round = 1; round <= d.max_rounds; ++round) {
-    const ModelFacts base_model = model_of(state.assessed.fitted.match);
-    const std::set<std::string>& have = base_model.coordinates;
+  // improvement on the base (> 0: better)
+  double fit_gain(const Assessed& a) const { return state_.assessed.fitted.score - a.fitted.score; }
+  double held_gain(const Assessed& a) const { return state_.assessed.held_out_mean() - a.held_out_mean(); }
+
+  // one candidate: its files, fit, held-out refits and the rule's verdict; its record in `r`
+  bool candidate(const Mechanism& mech, unsigned round, const std::string& base_name, Json& r, Assessed& a) const {
+    const std::string dir = fmt::format("{}/round_{}/{}", out_, round, mech.name);
+    const std::string match = write_candidate(state_, base_name, mech, dir);
+    a = assess(fit(match, dir + "/fit", d_.fit_budget, d_.seeds.front(), quiet_), d_, dir, quiet_);
+    const int n = new_numbers(match, state_.assessed.fitted.match);
+    const double need_fit = spread_ + d_.rule.per_parameter * n, need_held = spread_;
+    const bool ok = fit_gain(a) > need_fit && (a.held_out.empty() || held_gain(a) > need_held);
+    say(fmt::format("round {}, {}: fit {:.4f} % ({:+.4f}, needs {:.4f}), held out {:.4f} % ({:+.4f}, needs {:.4f}): {}", round,
+                    mech.name, a.fitted.score, -fit_gain(a), need_fit, a.held_out_mean(), -held_gain(a), need_held,
+                    ok ? "passes" : "fails"));
+    r["candidates"].push_back({{"mechanism", mech.name}, {"description", mech.description}, {"signature", mech.signature},
+                               {"new_numbers", n}, {"fit", a.fitted.score}, {"held_out", held_out_json(a)},
+                               {"held_out_mean", a.held_out_mean()}, {"fit_improvement", fit_gain(a)}, {"fit_needed", need_fit},
+                               {"held_out_improvement", held_gain(a)}, {"held_out_needed", need_held}, {"passed", ok},
+                               {"files", dir}});
+    return ok;
+  }
+
+  // a round over the mechanisms not yet in the base; false when none passes
+  bool round(unsigned round) {
+    const ModelFacts base_model = model_of(state_.assessed.fitted.match);
     Json r = {{"round", round}, {"candidates", Json::array()}, {"skipped", Json::array()}};
     std::vector<std::pair<Assessed, const Mechanism*>> passed;
-    for (const Mechanism& mech : library) {
-      if (done.count(mech.name)) continue;
-      if (std::any_of(mech.adds_coordinates.begin(), mech.adds_coordinates.end(), [&](const std::string& c) { return have.count(c) > 0; })) {
+    for (const Mechanism& mech : library_) {
+      if (std::count(state_.accepted.begin(), state_.accepted.end(), mech.name)) continue;
+      if (std::any_of(mech.adds_coordinates.begin(), mech.adds_coordinates.end(),
+                      [&](const std::string& c) { return base_model.coordinates.count(c) > 0; })) {
         r["skipped"].push_back({{"mechanism", mech.name}, {"reason", "the base has it"}});
         continue;
       }
-      const std::string dir = fmt::format("{}/round_{}/{}", out, round, mech.name);
-      const std::string match = write_candidate(state, base_model.name, mech, dir);
-      const Assessed a = assess(fit(match, dir + "/fit", d.fit_budget, d.seeds.front(), quiet), d, dir, quiet);
-      const int n = new_numbers(match, state.assessed.fitted.match);
-      const double dfit = state.assessed.fitted.score - a.fitted.score;
-      const double dheld = state.assessed.held_out_mean() - a.held_out_mean();
-      const double need_fit = spread + d.rule.per_parameter * n, need_held = spread;
-      const bool ok = dfit > need_fit && (a.held_out.empty() || dheld > need_held);
-      say(fmt::format("round {}, {}: fit {:.4f} % ({:+.4f}, needs {:.4f}), held out {:.4f} % ({:+.4f}, needs {:.4f}): {}", round,
-                      mech.name, a.fitted.score, -dfit, need_fit, a.held_out_mean(), -dheld, need_held, ok ? "passes" : "fails"));
-      r["candidates"].push_back({{"mechanism", mech.name}, {"description", mech.description}, {"signature", mech.signature},
-                                 {"new_numbers", n}, {"fit", a.fitted.score}, {"held_out", held_out_json(a)},
-                                 {"held_out_mean", a.held_out_mean()}, {"fit_improvement", dfit}, {"fit_needed", need_fit},
-                                 {"held_out_improvement", dheld}, {"held_out_needed", need_held}, {"passed", ok},
-                                 {"files", dir}});
-      if (ok) passed.emplace_back(a, &mech);
+      Assessed a;
+      if (candidate(mech, round, base_model.name, r, a)) passed.emplace_back(a, &mech);
     }
     if (passed.empty()) {
       r["accepted"] = nullptr;
-      j["rounds"].push_back(r);
-      break;
+      j_["rounds"].push_back(r);
+      return false;
     }
-    auto win = std::max_element(passed.begin(), passed.end(), [&](const auto& a, const auto& b) {
-      return (state.assessed.held_out_mean() - a.first.held_out_mean()) < (state.assessed.held_out_mean() - b.first.held_out_mean());
-    });
+    const auto win = std::max_element(passed.begin(), passed.end(),
+                                      [&](const auto& a, const auto& b) { return held_gain(a.first) < held_gain(b.first); });
     const Mechanism& m = *win->second;
     r["accepted"] = m.name;
-    // look-alikes: other passing candidates whose held-out improvement is within the spread of the
-    // winner's: the data do not tell them apart
+    // look-alikes: the other passing candidates within the spread of the winner's held-out gain
     r["look_alikes"] = Json::array();
-    const double win_held = state.assessed.held_out_mean() - win->first.held_out_mean();
     for (const auto& [a, mech] : passed)
-      if (mech != win->second && win_held - (state.assessed.held_out_mean() - a.held_out_mean()) <= spread)
-        r["look_alikes"].push_back({{"mechanism", mech->name}, {"held_out_improvement", state.assessed.held_out_mean() - a.held_out_mean()}});
-    j["rounds"].push_back(r);
-    j["accepted"].push_back({{"mechanism", m.name}, {"round", round}, {"files", fmt::format("{}/round_{}/{}", out, round, m.name)},
-                             {"fit", win->first.fitted.score}, {"held_out_mean", win->first.held_out_mean()}});
-    done.insert(m.name);
-    state.model = fmt::format("{}/round_{}/{}/model.toml", out, round, m.name);
-    state.assessed = win->first;
-    state.accepted.push_back(m.name);
+      if (mech != &m && held_gain(win->first) - held_gain(a) <= spread_)
+        r["look_alikes"].push_back({{"mechanism", mech->name}, {"held_out_improvement", held_gain(a)}});
+    j_["rounds"].push_back(r);
+    j_["accepted"].push_back({{"mechanism", m.name}, {"round", round}, {"files", fmt::format("{}/round_{}/{}", out_, round, m.name)},
+                              {"fit", win->first.fitted.score}, {"held_out_mean", win->first.held_out_mean()}});
+    state_.model = fmt::format("{}/round_{}/{}/model.toml", out_, round, m.name);
+    state_.assessed = win->first;
+    state_.accepted.push_back(m.name);
     say(fmt::format("round {}: accepted {}", round, m.name));
+    return true;
   }
-  j["after"] = {{"fit", state.assessed.fitted.score}, {"held_out_mean", state.assessed.held_out_mean()},
-                {"held_out", held_out_json(state.assessed)}, {"fit_files", state.assessed.fitted.out}};
-  j["summary"] = summary_text(j);
-  write_file_atomically(out + "/diagnosis.json", j.dump(2) + "\n");
-  write_file_atomically(out + "/summary.txt", j["summary"].get<std::string>());
-  fmt::print("{}", j["summary"].get<std::string>());
-}
+
+  const DiagnosisSpec& d_;
+  const std::string out_;
+  const bool quiet_;
+  const std::vector<Mechanism> library_;
+  double spread_ = 0;
+  State state_;
+  Json j_;
+};
+
+}  // namespace
+
+void run_diagnosis(const DiagnosisSpec& d, const std::string& outdir, bool quiet) { Diagnosis(d, outdir, quiet).run(); }
 
 }  // namespace kanegen::cli

@@ -37,4 +37,12 @@ python3 -c "import json; t = json.load(open('$work/where.json'))['trials']['tria
 printf 'format = "kanegen.diagnosis/1"\nmatch = "m.toml"\nmechanisms = ["."]\ntrial_specific = ["initial.*"]\nseeds = [1]\n' > "$work/bad.toml"
 if "$kanegen" diagnose "$work/bad.toml" -o "$work/bad" 2> "$work/bad.log"; then echo "a bad diagnosis file was accepted"; exit 1; fi
 grep -q "bad.toml:5:9: diagnosis: give at least two seeds" "$work/bad.log" || { cat "$work/bad.log"; exit 1; }
-echo "diagnosis: both cases named right, resumed to the same result; residuals read; a bad file located"
+printf 'format = "kanegen.diagnosis/1"\nmatch = "m.toml"\nmechanisms = ["."]\ntrial_specific = ["initial.*"]\nbudgets = 3\n' > "$work/bad2.toml"
+if "$kanegen" diagnose "$work/bad2.toml" -o "$work/bad" 2> "$work/bad2.log"; then echo "an unknown key was accepted"; exit 1; fi
+grep -q "bad2.toml:5:1: diagnosis: unknown key 'budgets'" "$work/bad2.log" || { cat "$work/bad2.log"; exit 1; }
+mkdir -p "$work/lib/half"
+printf 'format = "kanegen.mechanism/1"\ndescription = "d"\nsignature = "s"\nadds_coordinates = ["x"]\n' > "$work/lib/half/mechanism.toml"
+printf 'format = "kanegen.diagnosis/1"\nmatch = "m.toml"\nmechanisms = ["lib"]\ntrial_specific = ["initial.*"]\n' > "$work/bad3.toml"
+if "$kanegen" diagnose "$work/bad3.toml" -o "$work/bad" 2> "$work/bad3.log"; then echo "a mechanism without its parts was accepted"; exit 1; fi
+grep -q "half/mechanism.toml: mechanism 'half' has no model.toml" "$work/bad3.log" || { cat "$work/bad3.log"; exit 1; }
+echo "diagnosis: both cases named right, resumed to the same result; residuals read; bad files located"
