@@ -325,6 +325,18 @@ void merge_table(const toml::table& root, const std::string& path, Merged& m, st
     if (!rm->is_table()) throw ModelError(loc_of(*rm, path), "'remove' must be a table: [remove] kind = [names]");
     for (auto&& [k, v] : *rm->as_table()) {
       std::string kind(k.str());
+      if (kind == "fix") {  // coordinates the included files froze move again
+        if (!v.is_array()) throw ModelError(loc_of(v, path), "remove: 'fix' must be a list of coordinate names");
+        for (const toml::node& nm : *v.as_array()) {
+          if (!nm.is_string()) throw ModelError(loc_of(nm, path), "remove: names must be strings");
+          const std::string name(*nm.as_string());
+          auto it = std::find_if(m.fixed.begin(), m.fixed.end(), [&](const auto& e) { return e.first == name; });
+          if (it == m.fixed.end())
+            throw ModelError(loc_of(nm, path), fmt::format("remove: no included file fixes '{}'", name));
+          m.fixed.erase(it);
+        }
+        continue;
+      }
       if (std::find(kKinds.begin(), kKinds.end(), kind) == kKinds.end())
         throw ModelError(loc_of(v, path), fmt::format("remove: unknown element kind '{}'", kind));
       if (!v.is_array()) throw ModelError(loc_of(v, path), fmt::format("remove: '{}' must be a list of names", kind));

@@ -153,6 +153,49 @@ TEST_F(Overlay, FixFreezesCoordinates) {
   EXPECT_THROW(generate_model(write("bad_fix.toml", "include = \"base.toml\"\n[fix]\nqq = 0\n")), ModelError);
 }
 
+// [remove] fix: an overlay frees what an included file froze (a compliant joint given back to a pin
+// variant); freeing everything gives the base's equations exactly
+TEST_F(Overlay, RemoveFixFreesFrozenCoordinates) {
+  write("variants/fixed.toml", "include = [\"../base.toml\"]\n[fix]\ndx = 0.0\ndy = 0\n");
+  GeneratedModel half = generate_model(write("variants/half.toml", "include = [\"fixed.toml\"]\n[remove]\nfix = [\"dy\"]\n"));
+  EXPECT_EQ(half.system.q_names, (std::vector<std::string>{"q1", "q2", "dy"}));
+  GeneratedModel free = generate_model(write("variants/free.toml", "include = [\"fixed.toml\"]\n[remove]\nfix = [\"dx\", \"dy\"]\n"));
+  GeneratedModel base = generate_model((dir_ / "base.toml").string());
+  ASSERT_EQ(free.system.q_names, base.system.q_names);
+  const std::vector<double> q = {0.3, -0.7, 0.01, -0.02}, u = {1.1, -0.4, 0.2, 0.1}, p = {1.0, 0.8, 1.0, 0.7, 9.81, 1e4};
+  auto a = testing::evaluate(free.system, free.equations, 0, q, u, {0, 0, 0, 0}, {}, p);
+  auto b = testing::evaluate(base.system, base.equations, 0, q, u, {0, 0, 0, 0}, {}, p);
+  for (std::size_t i = 0; i < a.M.size(); ++i) EXPECT_EQ(a.M[i], b.M[i]) << i;
+  for (std::size_t i = 0; i < a.F.size(); ++i) EXPECT_EQ(a.F[i], b.F[i]) << i;
+  try {
+    generate_model(write("variants/bad.toml", "include = [\"fixed.toml\"]\n[remove]\nfix = [\"q1\"]\n"));
+    FAIL() << "freeing a coordinate nobody froze was accepted";
+  } catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.toml:3:8: remove: no included file fixes 'q1'"), std::string::npos) << e.what();
+  }
+}
+
+// the drop-jump mechanism library (mechanisms/drop_jump): the pin model with all five compliant
+// joints given back is the compliant model, equation for equation at a state away from rest
+TEST_F(Overlay, PinModelWithTheLibrarysCompliantJointsIsTheCompliantModel) {
+  const std::string src = KANEGEN_SOURCE_DIR;
+  std::string includes = "\"" + src + "/models/drop_jump/pin.toml\"";
+  for (const char* j : {"ankle", "knee", "hip", "mid_trunk", "shoulder"})
+    includes += ", \"" + src + "/mechanisms/drop_jump/compliant_" + j + "/model.toml\"";
+  GeneratedModel all = generate_model(write("variants/pin_all.toml", "name = \"pin_all\"\ninclude = [" + includes + "]\n"));
+  GeneratedModel compliant = generate_model(src + "/models/drop_jump/compliant.toml");
+  ASSERT_EQ(all.system.q_names, compliant.system.q_names);
+  const std::size_t n = compliant.system.q.size();
+  std::vector<double> q(n), u(n), r(compliant.system.r.size(), 0.0);
+  for (std::size_t i = 0; i < n; ++i) q[i] = 0.01 * std::sin(1.7 * i + 0.3), u[i] = 0.1 * std::cos(0.9 * i);
+  for (std::size_t i = 0; i < r.size(); ++i) r[i] = 10.0 * std::sin(0.7 * i);
+  const std::vector<double> zero(n, 0.0);
+  auto a = testing::evaluate(all.system, all.equations, 0, q, u, zero, r, all.system.p_defaults);
+  auto b = testing::evaluate(compliant.system, compliant.equations, 0, q, u, zero, r, compliant.system.p_defaults);
+  for (std::size_t i = 0; i < a.M.size(); ++i) EXPECT_NEAR(a.M[i], b.M[i], 1e-12 * (1 + std::fabs(b.M[i]))) << i;
+  for (std::size_t i = 0; i < a.F.size(); ++i) EXPECT_NEAR(a.F[i], b.F[i], 1e-12 * (1 + std::fabs(b.F[i]))) << i;
+}
+
 TEST_F(Overlay, OverrideMustDropKeysThatNoLongerApply) {
   std::string v = write("variants/stale.toml", R"(include = ["../base.toml"]
 [[joint]]
