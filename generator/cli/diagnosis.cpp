@@ -199,9 +199,9 @@ std::string verdict_text(const Json& j) {
   for (const Json& a : j["accepted"]) names.push_back(a["mechanism"].get<std::string>());
   std::string list;
   for (std::size_t i = 0; i < names.size(); ++i) list += (i ? (i + 1 == names.size() ? " and " : ", ") : "") + names[i];
-  std::string text = fmt::format("The base model lacks {}. Adding it lowers the score on the fitted trial from {:.3f} % to {:.3f} % "
+  std::string text = fmt::format("The base model lacks {}. Adding {} lowers the score on the fitted trial from {:.3f} % to {:.3f} % "
                                  "and on the held-out trials from {:.3f} % to {:.3f} %.",
-                                 list, before["fit"].get<double>(), after["fit"].get<double>(),
+                                 list, names.size() > 1 ? "them" : "it", before["fit"].get<double>(), after["fit"].get<double>(),
                                  before["held_out_mean"].get<double>(), after["held_out_mean"].get<double>());
   for (const Json& r : j["rounds"])
     for (const Json& l : r.value("look_alikes", Json::array()))
@@ -211,14 +211,23 @@ std::string verdict_text(const Json& j) {
   return text + "\n";
 }
 
-// the largest cell of the base's residuals, in words
+// the base's largest score leaf and largest residual cell, in words
 std::string where_text(const Json& j) {
   for (const auto& [trial, t] : j["where"]["trials"].items()) {
-    if (!t.contains("cells") || t["cells"].empty()) continue;
-    const Json& c = t["cells"][0];
-    return fmt::format("Where: the base's largest residual on {} is in {} during {} ({}), {:.0f} % of the squared score. ", trial,
+    if (!t.contains("leaves") || t["leaves"].empty()) continue;
+    const Json* leaf = &t["leaves"][0];
+    for (const Json& l : t["leaves"])
+      if (l["share"].get<double>() > (*leaf)["share"].get<double>()) leaf = &l;
+    std::string s = fmt::format("Where: {:.0f} % of the base's squared score on {} is {} ({} of {}). ",
+                                100 * (*leaf)["share"].get<double>(), trial, (*leaf)["path"].get<std::string>(),
+                                (*leaf)["kind"].get<std::string>(), (*leaf)["channel"].get<std::string>());
+    if (!t["cells"].empty()) {
+      const Json& c = t["cells"][0];
+      s += fmt::format("Of the time series, the largest residual is in {} during {} ({}), {:.0f} % of the squared score. ",
                        c["channel"].get<std::string>(), c["phase"].get<std::string>(), c["band"].get<std::string>(),
                        100 * c["score_share"].get<double>());
+    }
+    return s;
   }
   return "";
 }
