@@ -47,14 +47,21 @@ double mean(const std::vector<double>& x) {
   return x.empty() ? 0.0 : s / x.size();
 }
 
-// normalised autocorrelation of x about its mean at lag k
-double autocorrelation(const std::vector<double>& x, std::size_t k) {
-  const double m = mean(x);
-  double num = 0, den = 0;
-  for (std::size_t i = 0; i < x.size(); ++i) den += (x[i] - m) * (x[i] - m);
-  for (std::size_t i = 0; i + k < x.size(); ++i) num += (x[i] - m) * (x[i + k] - m);
-  return den > 0 ? num / den : 0.0;
-}
+// x about its mean, and its sum of squares: what every lag of the autocorrelation divides by
+struct Centred {
+  std::vector<double> d;
+  double ss = 0;
+  explicit Centred(const std::vector<double>& x) : d(x) {
+    const double m = mean(x);
+    for (double& v : d) v -= m, ss += v * v;
+  }
+  // normalised autocorrelation at lag k
+  double at(std::size_t k) const {
+    double num = 0;
+    for (std::size_t i = 0; i + k < d.size(); ++i) num += d[i] * d[i + k];
+    return ss > 0 ? num / ss : 0.0;
+  }
+};
 
 // Pearson correlation of a[i] and b[i - lag] over the overlap
 double pearson(const std::vector<double>& a, const std::vector<double>& b, long lag) {
@@ -116,10 +123,11 @@ ChannelResidual channel_statistics(const std::string& name, const Series& r, con
   const auto [lo, hi] = std::minmax_element(recorded.v.begin(), recorded.v.end());
   c.recorded_range = *hi - *lo;
   const double dt = r.t[1] - r.t[0];
-  c.lag1_autocorrelation = autocorrelation(r.v, 1);
+  const Centred centred(r.v);
+  c.lag1_autocorrelation = centred.at(1);
   c.decorrelation_s = r.t.back() - r.t.front();
   for (std::size_t k = 1; k < r.v.size(); ++k)
-    if (autocorrelation(r.v, k) < std::exp(-1.0)) {
+    if (centred.at(k) < std::exp(-1.0)) {
       c.decorrelation_s = k * dt;
       break;
     }
