@@ -47,7 +47,7 @@ void reporting_data_errors(F&& f) {
 
 struct ImportOpts {
   std::string out, trc, c3d, plan, name, subject;
-  std::vector<std::string> mot;
+  std::vector<std::string> mot, events;
   double mass = NAN, height = NAN;
 };
 
@@ -65,6 +65,25 @@ std::string default_name(const ImportOpts& o) {
   return fs::path(first).stem().string();
 }
 
+// --event NAME=SECONDS: the lab's own marking of an event (e.g. from a video or its event file)
+std::string event_name(const std::string& arg) {
+  const auto eq = arg.find('=');
+  if (eq == std::string::npos || eq == 0) throw DataError("--event '" + arg + "': expected NAME=SECONDS");
+  return arg.substr(0, eq);
+}
+
+double event_time(const std::string& arg) {
+  const std::string text = arg.substr(arg.find('=') + 1);
+  std::size_t used = 0;
+  double t = NAN;
+  try {
+    t = std::stod(text, &used);
+  } catch (const std::exception&) {
+  }
+  if (used != text.size() || !std::isfinite(t)) throw DataError("--event '" + arg + "': '" + text + "' is not a time in seconds");
+  return t;
+}
+
 Recording imported(const ImportOpts& o) {
   if (o.trc.empty() && o.mot.empty() && o.c3d.empty()) throw DataError("recording import: give at least one of --trc, --mot, --c3d");
   Recording r;
@@ -75,6 +94,7 @@ Recording imported(const ImportOpts& o) {
   if (!o.trc.empty()) put_table(r, data::read_trc(o.trc));
   for (const auto& m : o.mot) put_table(r, data::read_storage(m));
   if (!o.c3d.empty()) put_table(r, data::read_c3d(o.c3d).table);
+  for (const auto& e : o.events) r.events[event_name(e)] = event_time(e);
   return r;
 }
 
@@ -128,6 +148,7 @@ void add_import(CLI::App& parent) {
   cmd->add_option("--trc", o->trc, "OpenSim marker file (.trc)");
   cmd->add_option("--mot", o->mot, "OpenSim storage files (.mot, .sto)");
   cmd->add_option("--c3d", o->c3d, "C3D file (points, analog channels, force platforms)");
+  cmd->add_option("--event", o->events, "NAME=SECONDS: an event the lab marked (before the plan; its steps may replace it)");
   cmd->add_option("--plan", o->plan, "processing plan (TOML list of [[step]], docs/recordings.md)");
   cmd->add_option("--mass", o->mass, "subject's body mass (kg)");
   cmd->add_option("--height", o->height, "subject's stature (m)");

@@ -10,6 +10,7 @@ kanegen_runtime_library(data
   src/channel_table.cpp
   src/trc.cpp
   src/storage.cpp
+  src/storage_write.cpp
   src/c3d.cpp
   src/recording.cpp
   src/recording_write.cpp

@@ -3,7 +3,8 @@
 # the rigid hopper is named, and nothing is named in the null case, against each case's truth.json
 # (which the engine never reads); the accepted candidate lowers the held-out score; a rerun resumes
 # from the files and gives the same diagnosis; kanegen residuals reads the base fit; a bad
-# diagnosis file is reported at its file:line:col.
+# diagnosis file is reported at its file:line:col; the lab's OpenSim files of a case, imported, are
+# the recording kanegen synthesize writes directly.
 #   diagnosis_test.sh KANEGEN SOURCE_DIR WORK_DIR
 set -euo pipefail
 kanegen=$1 src=$2 work=$3
@@ -45,4 +46,30 @@ printf 'format = "kanegen.mechanism/1"\ndescription = "d"\nsignature = "s"\nadds
 printf 'format = "kanegen.diagnosis/1"\nmatch = "m.toml"\nmechanisms = ["lib"]\ntrial_specific = ["initial.*"]\n' > "$work/bad3.toml"
 if "$kanegen" diagnose "$work/bad3.toml" -o "$work/bad" 2> "$work/bad3.log"; then echo "a mechanism without its parts was accepted"; exit 1; fi
 grep -q "half/mechanism.toml: mechanism 'half' has no model.toml" "$work/bad3.log" || { cat "$work/bad3.log"; exit 1; }
-echo "diagnosis: both cases named right, resumed to the same result; residuals read; bad files located"
+# the lab files of the null case's first trial against the recording written directly
+"$kanegen" synthesize "$src/examples/diagnosis/truth/null.toml" "$src/examples/diagnosis/synthesis.toml" \
+  -o "$work/direct" --set initial.com_velocity.y=-2.43 > /dev/null
+python3 - "$work/direct" "$work/suite/null/recordings/trial_0" <<'PY'
+import csv, math, sys, tomllib
+def read(d):
+    meta = tomllib.load(open(f"{d}/recording.toml", "rb"))
+    values = {}
+    for c in meta["channel"]:
+        rows = list(csv.DictReader(open(f"{d}/{c['file']}")))
+        values[c["name"]] = (c["unit"], [float(r["time"]) for r in rows], [float(r[c["name"]]) for r in rows])
+    return meta["events"], values
+(ev_a, a), (ev_b, b) = read(sys.argv[1]), read(sys.argv[2])
+assert ev_a == ev_b, (ev_a, ev_b)
+assert sorted(a) == sorted(b), (sorted(a), sorted(b))
+for name, (unit, t, v) in a.items():
+    _, tb, vb = b[name]
+    assert t == tb, name
+    scale = 180 / math.pi if unit == "rad" else 1.0
+    for x, y in zip(v, vb):
+        assert abs(x * scale - y) <= 1e-12 * max(1.0, abs(y)), (name, x * scale, y)
+print(f"lab files: {len(a)} channels and the events as the recording written directly")
+PY
+if "$kanegen" recording import -o "$work/bad_events" --mot "$work/suite/null/lab/trial_0/trial_0_1000hz.mot" \
+  --event touchdown=soon 2> "$work/bad_event.log"; then echo "a bad --event was accepted"; exit 1; fi
+grep -q "\-\-event 'touchdown=soon': 'soon' is not a time in seconds" "$work/bad_event.log" || { cat "$work/bad_event.log"; exit 1; }
+echo "diagnosis: both cases named right, resumed to the same result; residuals read; bad files located; lab files read"

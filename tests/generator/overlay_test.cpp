@@ -91,6 +91,8 @@ class Overlay : public ::testing::Test {
     std::ofstream(dir_ / name) << text;
     return (dir_ / name).string();
   }
+  void expect_library_gives(const std::string& base, const std::vector<std::string>& mechanisms,
+                            const std::string& fuller);
   fs::path dir_;
 };
 
@@ -175,25 +177,38 @@ TEST_F(Overlay, RemoveFixFreesFrozenCoordinates) {
   }
 }
 
-// the drop-jump mechanism library (mechanisms/drop_jump): the pin model with all five compliant
-// joints given back is the compliant model, equation for equation at a state away from rest
-TEST_F(Overlay, PinModelWithTheLibrarysCompliantJointsIsTheCompliantModel) {
+// `base` with the mechanisms' model overlays of the drop-jump library laid over it, against
+// `fuller`: the same coordinates and, at a state away from rest, the same equations
+void Overlay::expect_library_gives(const std::string& base, const std::vector<std::string>& mechanisms,
+                                   const std::string& fuller) {
   const std::string src = KANEGEN_SOURCE_DIR;
-  std::string includes = "\"" + src + "/models/drop_jump/pin.toml\"";
-  for (const char* j : {"ankle", "knee", "hip", "mid_trunk", "shoulder"})
-    includes += ", \"" + src + "/mechanisms/drop_jump/compliant_" + j + "/model.toml\"";
-  GeneratedModel all = generate_model(write("variants/pin_all.toml", "name = \"pin_all\"\ninclude = [" + includes + "]\n"));
-  GeneratedModel compliant = generate_model(src + "/models/drop_jump/compliant.toml");
-  ASSERT_EQ(all.system.q_names, compliant.system.q_names);
-  const std::size_t n = compliant.system.q.size();
-  std::vector<double> q(n), u(n), r(compliant.system.r.size(), 0.0);
+  std::string includes = "\"" + src + "/models/drop_jump/" + base + "\"";
+  for (const auto& m : mechanisms) includes += ", \"" + src + "/mechanisms/drop_jump/" + m + "/model.toml\"";
+  GeneratedModel all = generate_model(write("variants/all.toml", "name = \"all\"\ninclude = [" + includes + "]\n"));
+  GeneratedModel ref = generate_model(src + "/models/drop_jump/" + fuller);
+  ASSERT_EQ(all.system.q_names, ref.system.q_names);
+  const std::size_t n = ref.system.q.size();
+  std::vector<double> q(n), u(n), r(ref.system.r.size(), 0.0);
   for (std::size_t i = 0; i < n; ++i) q[i] = 0.01 * std::sin(1.7 * i + 0.3), u[i] = 0.1 * std::cos(0.9 * i);
   for (std::size_t i = 0; i < r.size(); ++i) r[i] = 10.0 * std::sin(0.7 * i);
   const std::vector<double> zero(n, 0.0);
   auto a = testing::evaluate(all.system, all.equations, 0, q, u, zero, r, all.system.p_defaults);
-  auto b = testing::evaluate(compliant.system, compliant.equations, 0, q, u, zero, r, compliant.system.p_defaults);
+  auto b = testing::evaluate(ref.system, ref.equations, 0, q, u, zero, r, ref.system.p_defaults);
   for (std::size_t i = 0; i < a.M.size(); ++i) EXPECT_NEAR(a.M[i], b.M[i], 1e-12 * (1 + std::fabs(b.M[i]))) << i;
   for (std::size_t i = 0; i < a.F.size(); ++i) EXPECT_NEAR(a.F[i], b.F[i], 1e-12 * (1 + std::fabs(b.F[i]))) << i;
+}
+
+// the pin model with all five compliant joints of the library given back is the compliant model
+TEST_F(Overlay, PinModelWithTheLibrarysCompliantJointsIsTheCompliantModel) {
+  expect_library_gives("pin.toml",
+                       {"compliant_ankle", "compliant_knee", "compliant_hip", "compliant_mid_trunk", "compliant_shoulder"},
+                       "compliant.toml");
+}
+
+// the rigid model with the library's three wobbling masses given back is the pin model
+TEST_F(Overlay, RigidModelWithTheLibrarysWobblingMassesIsThePinModel) {
+  expect_library_gives("rigid.toml", {"shank_wobbling_mass", "thigh_wobbling_mass", "trunk_wobbling_mass"},
+                       "pin.toml");
 }
 
 TEST_F(Overlay, OverrideMustDropKeysThatNoLongerApply) {

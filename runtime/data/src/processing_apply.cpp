@@ -72,7 +72,7 @@ std::string grf_events_step(Recording& r, const ProcessingStep& s) {
     for (std::size_t i = 0; i < sum.size(); ++i) sum[i] += c.v[i];
     names += (names.empty() ? "" : " + ") + name;
   }
-  const auto e = drop_jump_events(first.t, sum, s.threshold_n, s.min_contact_samples);
+  const auto e = drop_jump_events(first.t, sum, s.threshold_n, s.min_contact_samples, s.min_flight_samples);
   r.put(derived_channel(first, "grf_vertical", first.unit, sum, "sum of " + names));
   r.events["touchdown"] = e.contact.touchdown_s;
   r.events["takeoff"] = *e.contact.takeoff_s;

@@ -28,12 +28,14 @@ void read_fill_gaps(const std::string& file, const toml::table& t, ProcessingSte
 }
 
 void read_grf_events(const std::string& file, const toml::table& t, ProcessingStep& s) {
-  tf::only_keys(file, t, {"op", "force", "threshold_n", "min_contact_samples"});
+  tf::only_keys(file, t, {"op", "force", "threshold_n", "min_contact_samples", "min_flight_samples"});
   s.force = tf::strings_of(file, t, "force");
   if (s.force.empty()) tf::fail(file, t.source(), "grf_events needs 'force', the vertical force channel(s) to sum");
   s.threshold_n = tf::number_of(file, t, "threshold_n", false).value_or(10.0);
   s.min_contact_samples = count_of(file, t, "min_contact_samples").value_or(1);
   if (s.min_contact_samples == 0) tf::fail(file, t.get("min_contact_samples")->source(), "min_contact_samples should be >= 1");
+  s.min_flight_samples = count_of(file, t, "min_flight_samples").value_or(1);
+  if (s.min_flight_samples == 0) tf::fail(file, t.get("min_flight_samples")->source(), "min_flight_samples should be >= 1");
 }
 
 void read_lowpass(const std::string& file, const toml::table& t, ProcessingStep& s) {

@@ -2,6 +2,8 @@
 // recording (gap fill, GRF events, phase-wise low-pass) with its steps in the provenance.
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
 #include <cmath>
 
 #include "kanegen/data/processing.h"
@@ -57,4 +59,16 @@ TEST(ProcessingPlan, AppliesStepsAndRecordsThem) {
   const auto bad = kanegen_test::write_temp("plan_bad.toml", "[[step]]\nop = \"grf_events\"\nforce = [\"nope\"]\n");
   EXPECT_NE(kanegen_test::error_of([&] { apply_processing(r, read_processing_plan(bad)); }).find("plan_bad.toml:1:1: step 1 (grf_events): recording synthetic: no channel 'nope'"),
             std::string::npos);
+  // a flight shorter than min_flight_samples merges the landing into the contact: the 0.5 s flight
+  // (50 samples) stays a flight at 50, and at 51 the record ends in one contact
+  for (int n : {50, 51}) {
+    const auto plan = kanegen_test::write_temp(
+        "plan_flight.toml", fmt::format("[[step]]\nop = \"grf_events\"\nforce = [\"fz\"]\nmin_flight_samples = {}\n", n));
+    const std::string error = kanegen_test::error_of([&] { apply_processing(r, read_processing_plan(plan)); });
+    if (n == 50) EXPECT_DOUBLE_EQ(r.event("landing"), 1.5);
+    else EXPECT_NE(error.find("no complete contact"), std::string::npos) << error;
+  }
+  EXPECT_THROW(apply_processing(r, read_processing_plan(kanegen_test::write_temp(
+                   "plan_zero.toml", "[[step]]\nop = \"grf_events\"\nforce = [\"fz\"]\nmin_flight_samples = 0\n"))),
+               std::exception);
 }

@@ -116,6 +116,28 @@ TEST(GrfEvents, ThesisThresholdOnASyntheticForce) {
   EXPECT_EQ(find_contacts(t, f, 10, 5).size(), 2u);
 }
 
+// an impact that bounces the foot off the plate for a few samples: two contacts by the thesis'
+// rule, one from the first rise to the true take-off with a minimum flight; a flight longer than
+// the minimum still separates the landing
+TEST(GrfEvents, ShortBounceAfterTheImpactIsOneContact) {
+  std::vector<double> t, f;
+  for (int i = 0; i < 1000; ++i) {
+    t.push_back(i / 1000.0);
+    const bool bounce = i >= 108 && i < 114;
+    f.push_back(i > 100 && i < 400 && !bounce ? 1000 : i >= 800 ? 1500 : 0.0);
+  }
+  EXPECT_EQ(find_contacts(t, f).size(), 3u);
+  const auto e = drop_jump_events(t, f, 10, 1, 20);
+  EXPECT_NEAR(e.contact.touchdown_s, 0.101, 1e-9);
+  EXPECT_NEAR(*e.contact.takeoff_s, 0.400, 1e-9);
+  EXPECT_NEAR(*e.landing_s, 0.800, 1e-9);
+  // the first run alone is 7 samples: skipped by a minimum contact unless merged first
+  EXPECT_NEAR(find_contacts(t, f, 10, 20).front().touchdown_s, 0.114, 1e-9);
+  EXPECT_NEAR(find_contacts(t, f, 10, 20, 20).front().touchdown_s, 0.101, 1e-9);
+  EXPECT_EQ(find_contacts(t, f, 10, 1, 500).size(), 1u);
+  EXPECT_THROW(find_contacts(t, f, 10, 1, 0), std::invalid_argument);
+}
+
 TEST(JumpHeight, BallisticFlightGivesTheSameHeightBothWays) {
   // 70 kg lands at -2.5 m/s, a half-sine contact of 0.3 s beyond body weight sends it off at
   // +2.0 m/s; it lands again after 2 v / g

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <sstream>
 
 #include "kanegen/data/storage.h"
@@ -124,4 +125,70 @@ TEST(Storage, FuzzedCopiesSucceedOrThrowDataError) {
     });
     EXPECT_GT(rejected, 100);
   }
+}
+
+namespace {
+
+RecordingChannel channel(const std::string& name, const std::string& unit, double rate, std::vector<double> v) {
+  RecordingChannel c{name, unit, rate, {}, std::move(v), {}};
+  for (std::size_t i = 0; i < c.v.size(); ++i) c.t.push_back(2.0 + static_cast<double>(i) / rate);
+  return c;
+}
+
+}  // namespace
+
+// written as OpenSim writes inverse kinematics and read back by the reader: angles in degrees,
+// every other value bit for bit, the header counts the reader checks
+TEST(StorageWrite, MotionFileReadsBackExactly) {
+  const RecordingChannel knee = channel("knee", "rad", 250, {0.1, -0.2, 1.0 / 3.0, std::nan("")});
+  const RecordingChannel hip = channel("hip", "rad", 250, {1e-300, 2.5, -7.0, 0.0});
+  const ChannelTable ik = parse(format_storage({&knee, &hip}, true, "trial_ik_250hz"), "trial_ik_250hz.mot");
+  ASSERT_EQ(ik.channels.size(), 2u);
+  EXPECT_EQ(*ik.meta("inDegrees"), "yes");
+  EXPECT_EQ(ik.channel("knee").unit, "deg");
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(ik.channel("knee").t[i], knee.t[i]);
+    EXPECT_NEAR(ik.channel("knee").v[i], knee.v[i] * 180 / M_PI, 1e-13);
+  }
+  EXPECT_TRUE(std::isnan(ik.channel("knee").v[3]));
+  EXPECT_NEAR(ik.channel("hip").v[0], 1e-300 * 180 / M_PI, 1e-310);
+
+  const RecordingChannel force = channel("ground_force_vy", "N", 1000, {0.1, 1234.5678901234567, -3.0});
+  const ChannelTable grf = parse(format_storage({&force}, false, "trial_1000hz"), "trial_1000hz.mot");
+  EXPECT_EQ(grf.meta("inDegrees"), nullptr);
+  EXPECT_EQ(grf.channel("ground_force_vy").v, force.v);
+  EXPECT_EQ(grf.channel("ground_force_vy").t, force.t);
+}
+
+TEST(StorageWrite, ChannelsOffTheFirstsGridAreRefused) {
+  const RecordingChannel a = channel("a", "N", 1000, {1, 2, 3});
+  const RecordingChannel b = channel("b", "N", 500, {1, 2, 3});
+  EXPECT_NE(error_of([&] { format_storage({&a, &b}, false, "x"); }).find("channel 'b' is not on the time grid of 'a'"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] { format_storage({}, false, "x"); }).find("at least one channel"), std::string::npos);
+}
+
+// one file per grid and kind: the angles apart from the forces of the same rate, two grids of one
+// rate numbered
+TEST(StorageWrite, OpenSimMotionsOneFilePerGridAndKind) {
+  Recording r;
+  r.name = "trial_0";
+  r.channels = {channel("grf_vertical", "N", 1000, {1, 2}), channel("knee", "rad", 250, {0.5, 0.25}),
+                channel("grf_horizontal", "N", 1000, {3, 4}), channel("marker", "m", 250, {0.1, 0.2})};
+  RecordingChannel shifted = channel("late", "N", 1000, {5, 6});
+  for (double& t : shifted.t) t += 0.5;
+  r.channels.push_back(shifted);
+  const std::string dir = ::testing::TempDir() + "/kanegen_storage_write";
+  std::filesystem::remove_all(dir);
+  const auto paths = write_opensim_motions(r, dir);
+  ASSERT_EQ(paths.size(), 4u);
+  EXPECT_EQ(std::filesystem::path(paths[0]).filename(), "trial_0_1000hz.mot");
+  EXPECT_EQ(std::filesystem::path(paths[1]).filename(), "trial_0_ik_250hz.mot");
+  EXPECT_EQ(std::filesystem::path(paths[2]).filename(), "trial_0_250hz.mot");
+  EXPECT_EQ(std::filesystem::path(paths[3]).filename(), "trial_0_1000hz_2.mot");
+  const ChannelTable forces = read_storage(paths[0]);
+  ASSERT_EQ(forces.channels.size(), 2u);
+  EXPECT_EQ(forces.channels[1].name, "grf_horizontal");
+  EXPECT_EQ(read_storage(paths[1]).channel("knee").v[1], 0.25 * 180 / M_PI);
+  EXPECT_EQ(read_storage(paths[3]).channel("late").t[0], 2.5);
 }

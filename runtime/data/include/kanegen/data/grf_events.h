@@ -24,11 +24,14 @@ struct Contact {
 
 // every contact in fz (n samples, N) at times t (n, s, increasing). A contact must stay above the
 // threshold for at least min_contact_samples samples (1 = the thesis' rule; more skips noise
-// spikes in flight). A record that starts above the threshold has no touchdown at sample 0.
-// Throws std::invalid_argument if t and fz differ in length or min_contact_samples is 0.
+// spikes in flight). Contacts apart by fewer than min_flight_samples samples are one contact (1:
+// every gap is a flight; more: a foot that bounces off the plate for a few samples after the
+// impact stays in contact); the merged contact counts its whole length. A record that starts
+// above the threshold has no touchdown at sample 0. Throws std::invalid_argument if t and fz
+// differ in length or min_contact_samples or min_flight_samples is 0.
 std::vector<Contact> find_contacts(const std::vector<double>& t, const std::vector<double>& fz,
                                    double threshold_n = kThesisGrfThresholdN,
-                                   std::size_t min_contact_samples = 1);
+                                   std::size_t min_contact_samples = 1, std::size_t min_flight_samples = 1);
 
 // a drop jump's events: the first contact (landing from the box), its take-off and the next
 // touchdown (landing from the jump)
@@ -42,7 +45,7 @@ struct DropJumpEvents {
 // the drop-jump events of fz; throws std::invalid_argument when there is no complete contact
 DropJumpEvents drop_jump_events(const std::vector<double>& t, const std::vector<double>& fz,
                                 double threshold_n = kThesisGrfThresholdN,
-                                std::size_t min_contact_samples = 1);
+                                std::size_t min_contact_samples = 1, std::size_t min_flight_samples = 1);
 
 }  // namespace kanegen::data
 

@@ -4,7 +4,8 @@
 //   op = "fill_gaps"        channels (patterns, default ["*"]), max_gap_samples (3),
 //                           method ("cubic" | "linear")
 //   op = "grf_events"       force (channel names, summed into "grf_vertical"), threshold_n (10),
-//                           min_contact_samples (1): events touchdown, takeoff, landing
+//                           min_contact_samples (1), min_flight_samples (1): events touchdown,
+//                           takeoff, landing
 //   op = "lowpass"          channels (patterns), cutoff_hz, or method ("residual" |
 //                           "cumulative_psd") with power_fraction (0.95); split_at (event names,
 //                           default ["touchdown", "takeoff"] where present)
@@ -33,6 +34,7 @@ struct ProcessingStep {
   std::vector<std::string> force;
   double threshold_n = 10;
   std::size_t min_contact_samples = 1;
+  std::size_t min_flight_samples = 1;
   double cutoff_hz = 0;
   double power_fraction = 0.95;
   std::optional<std::vector<std::string>> split_at;

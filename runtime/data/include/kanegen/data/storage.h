@@ -10,8 +10,10 @@
 
 #include <istream>
 #include <string>
+#include <vector>
 
 #include "kanegen/data/channel_table.h"
+#include "kanegen/data/recording.h"
 
 namespace kanegen::data {
 
@@ -30,6 +32,23 @@ ChannelTable parse_storage(std::istream& in, const std::string& source);
 
 // parse_storage of a file; DataError when it cannot be opened
 ChannelTable read_storage(const std::string& path);
+
+// an OpenSim motion file (version 1 header: the file's stem as name, nRows, nColumns) of channels
+// sharing one time grid, tab separated, numbers the shortest decimal that reads back to the same
+// double. in_degrees: channels in "rad" are written in degrees and the header says inDegrees=yes,
+// as OpenSim's inverse kinematics writes angles; otherwise the values as they are and no inDegrees
+// (as a force file). Written atomically. Throws DataError when channels is empty or a channel's times
+// differ from the first's.
+std::string format_storage(const std::vector<const RecordingChannel*>& channels, bool in_degrees,
+                           const std::string& name);
+void write_storage(const std::vector<const RecordingChannel*>& channels, bool in_degrees, const std::string& path);
+
+// a recording as a lab's OpenSim files in dir (created): one motion file per time grid and kind,
+// the angles (unit "rad") in degrees as "<name>_ik_<rate>hz.mot", the other channels as
+// "<name>_<rate>hz.mot" (a second grid of the same rate and kind adds "_2", ...), in channel
+// order. The events, subject and provenance are not written (a motion file has no place for
+// them). Returns the paths written.
+std::vector<std::string> write_opensim_motions(const Recording& recording, const std::string& dir);
 
 }  // namespace kanegen::data
 
