@@ -154,6 +154,20 @@ std::string write_candidate(const State& s, const std::string& base_name, const 
   return dir + "/match.toml";
 }
 
+// the control of a round: the base refitted as its candidates are (from its own fit, the same
+// budget and first population) with no mechanism, so that a candidate's gain is the mechanism's,
+// not the extra simulations'
+std::string write_control(const State& s, const std::string& dir) {
+  fs::create_directories(dir);
+  write_file_atomically(dir + "/match.toml",
+                        fmt::format("# kanegen diagnose: the base match refitted from the base's fit, no mechanism\n"
+                                    "format = \"kanegen.match/1\"\ninclude = {}\nscenario = {}\n\n"
+                                    "[optimiser]\nfirst_population = \"around_start\"\nstart_spread = 0.05\n",
+                                    quoted_list({fs::absolute(s.assessed.fitted.match).string()}),
+                                    quoted(s.assessed.fitted.out + "/best.toml")));
+  return dir + "/match.toml";
+}
+
 // the model of a match's scenario: its name and coordinates
 struct ModelFacts {
   std::string name;
@@ -163,6 +177,49 @@ ModelFacts model_of(const std::string& match) {
   LoadedMatch m = load_match_and_model(match, {}, {});
   const auto& q = m.model.model->q_names();
   return {m.model.model->name(), {q.begin(), q.end()}};
+}
+
+// a tree of numbers only (tables and arrays of them)
+bool only_numbers(const simulate::Value& v) {
+  if (v.is_number()) return true;
+  if (v.is_table()) return std::all_of(v.fields.begin(), v.fields.end(), [](const auto& f) { return only_numbers(f.second); });
+  if (v.is_array()) return std::all_of(v.items.begin(), v.items.end(), only_numbers);
+  return false;
+}
+
+// `over` is `base` with numbers changed or added only: the same strings, booleans and structure
+bool same_but_numbers(const simulate::Value& base, const simulate::Value& over) {
+  if (base.kind != over.kind) return false;
+  switch (base.kind) {
+    case simulate::Value::Kind::number: return true;
+    case simulate::Value::Kind::boolean: return base.boolean == over.boolean;
+    case simulate::Value::Kind::string: return base.string == over.string;
+    case simulate::Value::Kind::array:
+      if (base.items.size() != over.items.size()) return false;
+      for (std::size_t i = 0; i < base.items.size(); ++i)
+        if (!same_but_numbers(base.items[i], over.items[i])) return false;
+      return true;
+    case simulate::Value::Kind::table:
+      for (const auto& [key, v] : over.fields) {
+        const simulate::Value* old = base.get(key);
+        if (old ? !same_but_numbers(*old, v) : !only_numbers(v)) return false;
+      }
+      return true;
+  }
+  return false;
+}
+
+// a mechanism that adds no coordinate is in the base when its scenario overlay, laid over the
+// base's scenario, changes only numbers (those are the fit's to vary): the base already has what
+// it switches on
+bool base_has_scenario(const Mechanism& mech, const std::string& base_match) {
+  const std::string scenario = fs::absolute(fit::load_match(base_match).scenario).string();
+  const simulate::ScenarioFile base = simulate::ScenarioFile::load(scenario);
+  const simulate::ScenarioFile over = simulate::ScenarioFile::parse(
+      fmt::format("format = \"{}\"\ninclude = {}\n", simulate::kScenarioFormat,
+                  quoted_list({scenario, mech.dir + "/scenario.toml"})),
+      mech.dir + "/scenario.toml over the base");
+  return same_but_numbers(base.root(), over.root());
 }
 
 int new_numbers(const std::string& candidate_match, const std::string& base_match) {
@@ -289,6 +346,8 @@ std::vector<Mechanism> load_mechanisms(const DiagnosisSpec& d) {
       t.only({"description", "signature", "adds_coordinates"});
       Mechanism m;
       m.name = p.filename().string();
+      if (m.name == "control")
+        throw simulate::ScenarioError(fmt::format("{}: a mechanism cannot be called 'control' (the name of each round's control fit)", file));
       m.dir = fs::absolute(p).lexically_normal().string();
       m.description = t.string("description");
       m.signature = t.string("signature");
@@ -310,8 +369,10 @@ class Diagnosis {
       : d_(d), out_(fs::absolute(outdir).lexically_normal().string()), quiet_(quiet), library_(load_mechanisms(d)) {
     fs::create_directories(out_);
     j_["diagnosis"] = fs::absolute(d.file).string();
-    j_["rule"] = {{"fit", "base fit - candidate fit > spread + per_parameter x new numbers"},
-                  {"held_out", "mean held-out (base) - mean held-out (candidate) > spread"},
+    j_["rule"] = {{"fit", "control fit - candidate fit > spread + per_parameter x new numbers"},
+                  {"held_out", "mean held-out (control) - mean held-out (candidate) > spread"},
+                  {"control", "the round's base refitted as its candidates are (from its own fit, the same budget), "
+                              "without a mechanism"},
                   {"spread", "max(min_spread, the range of the base fit over the seeds)"},
                   {"per_parameter", d.rule.per_parameter}, {"min_spread", d.rule.min_spread},
                   {"seeds", d.seeds}, {"fit_budget", d.fit_budget}, {"held_out_budget", d.held_out_budget}};
@@ -321,8 +382,12 @@ class Diagnosis {
     base();
     j_["rounds"] = Json::array();
     j_["accepted"] = Json::array();
-    for (unsigned r = 1; r <= d_.max_rounds; ++r)
-      if (!round(r)) break;
+    for (unsigned r = 1; r <= d_.max_rounds; ++r) {
+      if (round(r)) continue;
+      // nothing passed: the control is the final model refitted, kept when it fits better
+      if (r > 1 && control_.fitted.score < state_.assessed.fitted.score) state_.assessed = control_;
+      break;
+    }
     j_["after"] = {{"fit", state_.assessed.fitted.score}, {"held_out_mean", state_.assessed.held_out_mean()},
                    {"held_out", held_out_json(state_.assessed)}, {"fit_files", state_.assessed.fitted.out}};
     j_["summary"] = summary_text(j_);
@@ -360,9 +425,9 @@ class Diagnosis {
     j_["before"] = {{"fit", best.score}, {"held_out_mean", state_.assessed.held_out_mean()}};
   }
 
-  // improvement on the base (> 0: better)
-  double fit_gain(const Assessed& a) const { return state_.assessed.fitted.score - a.fitted.score; }
-  double held_gain(const Assessed& a) const { return state_.assessed.held_out_mean() - a.held_out_mean(); }
+  // improvement on the round's control (> 0: better)
+  double fit_gain(const Assessed& a) const { return control_.fitted.score - a.fitted.score; }
+  double held_gain(const Assessed& a) const { return control_.held_out_mean() - a.held_out_mean(); }
 
   // one candidate: its files, fit, held-out refits and the rule's verdict; its record in `r`
   bool candidate(const Mechanism& mech, unsigned round, const std::string& base_name, Json& r, Assessed& a) const {
@@ -386,12 +451,20 @@ class Diagnosis {
   // a round over the mechanisms not yet in the base; false when none passes
   bool round(unsigned round) {
     const ModelFacts base_model = model_of(state_.assessed.fitted.match);
-    Json r = {{"round", round}, {"candidates", Json::array()}, {"skipped", Json::array()}};
+    const std::string cdir = fmt::format("{}/round_{}/control", out_, round);
+    control_ = assess(fit(write_control(state_, cdir), cdir + "/fit", d_.fit_budget, d_.seeds.front(), quiet_), d_, cdir, quiet_);
+    say(fmt::format("round {}, control: fit {:.4f} %, held out {:.4f} %", round, control_.fitted.score, control_.held_out_mean()));
+    Json r = {{"round", round}, {"candidates", Json::array()}, {"skipped", Json::array()},
+              {"control", {{"fit", control_.fitted.score}, {"held_out", held_out_json(control_)},
+                           {"held_out_mean", control_.held_out_mean()}, {"files", cdir}}}};
     std::vector<std::pair<Assessed, const Mechanism*>> passed;
     for (const Mechanism& mech : library_) {
       if (std::count(state_.accepted.begin(), state_.accepted.end(), mech.name)) continue;
-      if (std::any_of(mech.adds_coordinates.begin(), mech.adds_coordinates.end(),
-                      [&](const std::string& c) { return base_model.coordinates.count(c) > 0; })) {
+      const bool has = mech.adds_coordinates.empty()
+                           ? base_has_scenario(mech, state_.assessed.fitted.match)
+                           : std::any_of(mech.adds_coordinates.begin(), mech.adds_coordinates.end(),
+                                         [&](const std::string& c) { return base_model.coordinates.count(c) > 0; });
+      if (has) {
         r["skipped"].push_back({{"mechanism", mech.name}, {"reason", "the base has it"}});
         continue;
       }
@@ -428,6 +501,7 @@ class Diagnosis {
   const std::vector<Mechanism> library_;
   double spread_ = 0;
   State state_;
+  Assessed control_;  // the round's control
   Json j_;
 };
 

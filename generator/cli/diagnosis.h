@@ -18,7 +18,9 @@ inline const std::string kMechanismFormat = "kanegen.mechanism/1";
 struct Mechanism {
   std::string name, dir;
   std::string description, signature;
-  std::vector<std::string> adds_coordinates;  // skipped when the base model has any of them
+  // skipped when the base model has any of them; none: when the mechanism's scenario overlay
+  // changes only numbers of the base's scenario
+  std::vector<std::string> adds_coordinates;
 };
 
 // the acceptance rule, fixed before anything is fitted: a candidate passes when its fit improves

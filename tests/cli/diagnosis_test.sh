@@ -21,7 +21,9 @@ for case in ("compliant_knee", "null"):
     found = [a["mechanism"] for a in d["accepted"]]
     assert sorted(found) == sorted(truth), f"{case}: found {found}, truth {truth}"
     for r in d["rounds"]:
+        assert r["control"]["fit"] > 0, r   # every round refits its base without a mechanism
         for c in r["candidates"]:
+            assert abs(c["fit_improvement"] - (r["control"]["fit"] - c["fit"])) < 1e-12, c
             assert c["passed"] == (c["fit_improvement"] > c["fit_needed"] and c["held_out_improvement"] > c["held_out_needed"]), c
     if truth:
         assert d["after"]["held_out_mean"] < d["before"]["held_out_mean"], "the held-out score did not fall"

@@ -39,8 +39,18 @@ constexpr double kDeg = M_PI / 180.0;
 constexpr double kTheta = 0.888189;  // the model's thetarfoot
 const std::string kBase = std::string(KANEGEN_SOURCE_DIR) + "/examples/thesis/drop_jump.toml";
 
+// the test process's scratch folder, removed when the process ends
+struct ScratchRoot {
+  fs::path dir = fs::temp_directory_path() / ("kanegen_scale_test_" + std::to_string(::getpid()));
+  ~ScratchRoot() {
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+  }
+};
+
 std::string temp_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("kanegen_scale_test_" + std::to_string(::getpid())) / name;
+  static const ScratchRoot root;
+  const fs::path d = root.dir / name;
   fs::create_directories(d);
   return d.string();
 }
