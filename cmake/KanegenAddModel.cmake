@@ -15,6 +15,8 @@ function(kanegen_add_model name)
   endif()
   if(TARGET kanegen)
     set(generator $<TARGET_FILE:kanegen>)
+  elseif(KANEGEN_EXECUTABLE)
+    set(generator ${KANEGEN_EXECUTABLE})   # find_package(kanegen): the installed generator
   else()
     find_program(KANEGEN_EXECUTABLE kanegen REQUIRED)
     set(generator ${KANEGEN_EXECUTABLE})

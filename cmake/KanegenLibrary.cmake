@@ -9,7 +9,7 @@ function(kanegen_runtime_library name)
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_compile_features(kanegen_${name} PUBLIC cxx_std_17)
-  set_target_properties(kanegen_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  set_target_properties(kanegen_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME ${name})
   install(TARGETS kanegen_${name} EXPORT kanegenTargets)
   install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endfunction()

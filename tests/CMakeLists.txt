@@ -15,3 +15,9 @@ set_tests_properties(example.double_pendulum PROPERTIES ENVIRONMENT "KANEGEN_CAC
 add_test(NAME cli.bad_model_reports_location
   COMMAND ${CMAKE_COMMAND} -DKANEGEN=$<TARGET_FILE:kanegen> -DWORK=${CMAKE_BINARY_DIR}/cli-test
     -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_model.cmake)
+
+# kanegen as an installed, relocatable CMake package used by a separate project
+add_test(NAME install.package_used_by_another_project
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+    ${CMAKE_BINARY_DIR}/install-test)
+set_tests_properties(install.package_used_by_another_project PROPERTIES TIMEOUT 600)

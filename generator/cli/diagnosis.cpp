@@ -54,6 +54,7 @@ struct Fit {
   std::string match;  // its match file
   std::string out;    // its output folder
   double score = 0;   // mean over its fitted trials
+  long simulations = 0;
 };
 
 // run `match` into `out` unless its score.json is there (then read back)
@@ -72,7 +73,8 @@ Fit fit(const std::string& match, const std::string& out, long budget, unsigned 
   } else if (!quiet) {
     fmt::print("{}: done before, read back\n", out);
   }
-  return {match, out, read_json(out + "/score.json")["fitted_mean"].get<double>()};
+  const Json score = read_json(out + "/score.json");
+  return {match, out, score["fitted_mean"].get<double>(), score["simulations"].get<long>()};
 }
 
 // the names of a match's [[parameter]] entries (patterns as written)
@@ -110,6 +112,7 @@ std::string write_held_out_match(const Fit& f, const fit::MatchSpec& m, const fi
 struct Assessed {
   Fit fitted;
   std::map<std::string, double> held_out;  // trial -> score after its refit
+  long held_out_simulations = 0;
   double held_out_mean() const {
     double s = 0;
     for (const auto& [k, v] : held_out) s += v;
@@ -118,13 +121,15 @@ struct Assessed {
 };
 
 Assessed assess(const Fit& f, const DiagnosisSpec& d, const std::string& dir, bool quiet) {
-  Assessed a{f, {}};
+  Assessed a{f, {}, 0};
   const fit::MatchSpec m = fit::load_match(f.match);
   for (const fit::TrialSpec& t : m.trials) {
     if (t.fitted) continue;
     const std::string hd = dir + "/held_out_" + t.name;
     const std::string file = write_held_out_match(f, m, t, d.trial_specific, hd);
-    a.held_out[t.name] = fit(file, hd + "/fit", d.held_out_budget, d.seeds.front(), quiet).score;
+    const Fit h = fit(file, hd + "/fit", d.held_out_budget, d.seeds.front(), quiet);
+    a.held_out[t.name] = h.score;
+    a.held_out_simulations += h.simulations;
   }
   return a;
 }
@@ -390,6 +395,7 @@ class Diagnosis {
     }
     j_["after"] = {{"fit", state_.assessed.fitted.score}, {"held_out_mean", state_.assessed.held_out_mean()},
                    {"held_out", held_out_json(state_.assessed)}, {"fit_files", state_.assessed.fitted.out}};
+    j_["simulations"] = simulations_;
     j_["summary"] = summary_text(j_);
     write_file_atomically(out_ + "/diagnosis.json", j_.dump(2) + "\n");
     write_file_atomically(out_ + "/summary.txt", j_["summary"].get<std::string>());
@@ -416,6 +422,8 @@ class Diagnosis {
     const fit::MatchSpec m = fit::load_match(d_.match);
     state_.model = fs::absolute(simulate::scenario_model(simulate::ScenarioFile::load(m.scenario)).file).string();
     state_.assessed = assess(best, d_, out_ + "/base", quiet_);
+    for (const Fit& f : seeds) simulations_ += f.simulations;
+    simulations_ += state_.assessed.held_out_simulations;
     say(fmt::format("base: fit {:.4f} %, held out {:.4f} %, seed spread {:.4f}", best.score, state_.assessed.held_out_mean(), spread_));
     j_["base"] = {{"model", state_.model}, {"fit", best.score}, {"seeds", Json::array()}, {"spread", spread_},
                   {"held_out", held_out_json(state_.assessed)}, {"held_out_mean", state_.assessed.held_out_mean()}};
@@ -430,10 +438,11 @@ class Diagnosis {
   double held_gain(const Assessed& a) const { return control_.held_out_mean() - a.held_out_mean(); }
 
   // one candidate: its files, fit, held-out refits and the rule's verdict; its record in `r`
-  bool candidate(const Mechanism& mech, unsigned round, const std::string& base_name, Json& r, Assessed& a) const {
+  bool candidate(const Mechanism& mech, unsigned round, const std::string& base_name, Json& r, Assessed& a) {
     const std::string dir = fmt::format("{}/round_{}/{}", out_, round, mech.name);
     const std::string match = write_candidate(state_, base_name, mech, dir);
     a = assess(fit(match, dir + "/fit", d_.fit_budget, d_.seeds.front(), quiet_), d_, dir, quiet_);
+    simulations_ += a.fitted.simulations + a.held_out_simulations;
     const int n = new_numbers(match, state_.assessed.fitted.match);
     const double need_fit = spread_ + d_.rule.per_parameter * n, need_held = spread_;
     const bool ok = fit_gain(a) > need_fit && (a.held_out.empty() || held_gain(a) > need_held);
@@ -453,6 +462,7 @@ class Diagnosis {
     const ModelFacts base_model = model_of(state_.assessed.fitted.match);
     const std::string cdir = fmt::format("{}/round_{}/control", out_, round);
     control_ = assess(fit(write_control(state_, cdir), cdir + "/fit", d_.fit_budget, d_.seeds.front(), quiet_), d_, cdir, quiet_);
+    simulations_ += control_.fitted.simulations + control_.held_out_simulations;
     say(fmt::format("round {}, control: fit {:.4f} %, held out {:.4f} %", round, control_.fitted.score, control_.held_out_mean()));
     Json r = {{"round", round}, {"candidates", Json::array()}, {"skipped", Json::array()},
               {"control", {{"fit", control_.fitted.score}, {"held_out", held_out_json(control_)},
@@ -502,6 +512,7 @@ class Diagnosis {
   double spread_ = 0;
   State state_;
   Assessed control_;  // the round's control
+  long simulations_ = 0;  // of every fit and refit, read back ones included
   Json j_;
 };
 

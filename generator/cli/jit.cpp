@@ -61,6 +61,18 @@ std::string tail(const std::string& path, size_t max_chars) {
   return s.size() > max_chars ? "..." + s.substr(s.size() - max_chars) : s;
 }
 
+// the model interface headers: beside an installed kanegen (<prefix>/bin/kanegen ->
+// <prefix>/include), wherever the prefix was moved; else the source tree it was built from
+std::string runtime_include_dir() {
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const fs::path installed = exe.parent_path().parent_path() / "include";
+    if (fs::exists(installed / "kanegen" / "model_abi.h", ec)) return installed.string();
+  }
+  return KANEGEN_RUNTIME_INCLUDE_DIR;
+}
+
 }  // namespace
 
 std::shared_ptr<ModelLibrary> compile_and_load(const gen::GeneratedCode& code, const std::string& name) {
@@ -76,7 +88,7 @@ std::shared_ptr<ModelLibrary> compile_and_load(const gen::GeneratedCode& code, c
   const char* cxx = std::getenv("KANEGEN_CXX");
   const char* inc = std::getenv("KANEGEN_INCLUDE_DIR");
   const std::string compiler = cxx && *cxx ? cxx : KANEGEN_JIT_CXX;
-  const std::string include = inc && *inc ? inc : KANEGEN_RUNTIME_INCLUDE_DIR;
+  const std::string include = inc && *inc ? inc : runtime_include_dir();
   const std::vector<std::string> flags = {"-O2", "-fno-math-errno", "-fPIC", "-shared", "-fvisibility=hidden",
                                           "-DKANEGEN_MODEL_SHARED"};
   // the key: the generated source, the compiler and its flags, and the interface header it includes

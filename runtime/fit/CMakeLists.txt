@@ -34,6 +34,7 @@ target_link_libraries(kanegen_match PUBLIC kanegen::fit kanegen::data kanegen::s
 
 # islands on MPI ranks (OpenMPI), when MPI is there
 find_package(MPI COMPONENTS CXX)
+set(KANEGEN_WITH_MPI ${MPI_CXX_FOUND} CACHE INTERNAL "kanegen::match is built with MPI")
 if(MPI_CXX_FOUND)
   target_sources(kanegen_match PRIVATE src/mpi_runner.cpp)
   target_link_libraries(kanegen_match PUBLIC MPI::MPI_CXX)
