@@ -40,6 +40,7 @@ add_executable(kanegen
   cli/cmd_synthesize.cpp
   cli/cmd_recording.cpp
   cli/cmd_scale.cpp
+  cli/cmd_cache.cpp
 )
 target_link_libraries(kanegen PRIVATE kanegen::jit kanegen::signal kanegen::simulate kanegen::match kanegen::data CLI11::CLI11 fmt::fmt
   nlohmann_json::nlohmann_json)

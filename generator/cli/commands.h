@@ -6,6 +6,7 @@
 namespace kanegen::cli {
 
 void add_generate_command(CLI::App& app);
+void add_cache_command(CLI::App& app);
 void add_simulate_command(CLI::App& app);
 void add_eval_command(CLI::App& app);
 void add_import_command(CLI::App& app);

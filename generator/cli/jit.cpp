@@ -104,7 +104,9 @@ std::shared_ptr<ModelLibrary> compile_and_load(const gen::GeneratedCode& code, c
   // a library that no longer loads (truncated, other ABI) is built again
   if (fs::exists(so)) {
     try {
-      return ModelLibrary::open(so.string());
+      auto lib = ModelLibrary::open(so.string());
+      fs::last_write_time(so, fs::file_time_type::clock::now(), ec);  // its last use, for kanegen cache
+      return lib;
     } catch (const std::exception&) {
       fs::remove(so, ec);
     }

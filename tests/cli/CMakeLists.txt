@@ -14,3 +14,7 @@ add_test(NAME examples_diagnosis
     ${CMAKE_CURRENT_BINARY_DIR}/diagnosis)
 set_tests_properties(examples_diagnosis PROPERTIES ENVIRONMENT "KANEGEN_CACHE_DIR=${CMAKE_BINARY_DIR}/model-cache"
   TIMEOUT 900)
+
+# kanegen cache list / clean
+add_test(NAME cli.cache_list_and_clean
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cache_test.sh $<TARGET_FILE:kanegen> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cache)
