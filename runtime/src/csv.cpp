@@ -28,7 +28,7 @@ CsvWriter::~CsvWriter() {
 void CsvWriter::row(const std::vector<double>& v) {
   if (v.size() != ncol_) throw std::invalid_argument(fmt::format("CsvWriter: row has {} values, header {}", v.size(), ncol_));
   std::string line;
-  for (size_t i = 0; i < v.size(); ++i) line += fmt::format(i ? ",{:.12g}" : "{:.12g}", v[i]);
+  for (size_t i = 0; i < v.size(); ++i) line += fmt::format(i ? ",{}" : "{}", v[i]);  // shortest round-trip decimal
   fmt::print(f_, "{}\n", line);
 }
 

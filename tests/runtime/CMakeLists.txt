@@ -1,3 +1,4 @@
+add_subdirectory(core)
 add_subdirectory(signal)
 add_subdirectory(biomech)
 add_subdirectory(simulate)

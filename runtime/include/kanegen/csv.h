@@ -15,7 +15,7 @@ class CsvWriter {
   CsvWriter(const CsvWriter&) = delete;
   CsvWriter& operator=(const CsvWriter&) = delete;
 
-  void row(const std::vector<double>& values);  // (columns), 12 significant digits
+  void row(const std::vector<double>& values);  // (columns), each the shortest decimal that reads back exactly
   void close();                                 // flush and move into place; throws on failure
 
  private:
