@@ -11,6 +11,7 @@
 #include <fstream>
 #include <map>
 #include <set>
+#include <sstream>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -57,8 +58,22 @@ struct Fit {
   long simulations = 0;
 };
 
-// run `match` into `out` unless its score.json is there (then read back)
-Fit fit(const std::string& match, const std::string& out, long budget, unsigned seed, bool quiet) {
+// a step's earlier result is stale when its match file or its base's fit is newer than it
+bool stale(const std::string& score, const std::string& match, const std::string& base_best) {
+  std::error_code ec;
+  const auto done = fs::last_write_time(score, ec);
+  if (ec) return true;
+  for (const std::string& input : {match, base_best})
+    if (!input.empty() && fs::exists(input, ec) && fs::last_write_time(input, ec) > done) return true;
+  return false;
+}
+
+// run `match` into `out` unless its score.json is there and not stale (then read back); a stale
+// result is removed with its checkpoint. base_best: the best.toml of the fit this one starts from
+Fit fit(const std::string& match, const std::string& out, long budget, unsigned seed, bool quiet,
+        const std::string& base_best = "") {
+  std::error_code ec;
+  if (fs::exists(out + "/score.json") && stale(out + "/score.json", match, base_best)) fs::remove_all(out, ec);
   if (!fs::exists(out + "/score.json")) {
     MatchOptions o;
     o.match = match;
@@ -75,6 +90,14 @@ Fit fit(const std::string& match, const std::string& out, long budget, unsigned 
   }
   const Json score = read_json(out + "/score.json");
   return {match, out, score["fitted_mean"].get<double>(), score["simulations"].get<long>()};
+}
+
+// a step's file, written only when its text changes (its time then says when its inputs did)
+void write_step_file(const std::string& path, const std::string& text) {
+  std::ifstream in(path);
+  std::stringstream old;
+  old << in.rdbuf();
+  if (!in || old.str() != text) write_file_atomically(path, text);
 }
 
 // the names of a match's [[parameter]] entries (patterns as written)
@@ -104,7 +127,7 @@ std::string write_held_out_match(const Fit& f, const fit::MatchSpec& m, const fi
                               quoted_list(sets), quoted_list(names), quoted_list(physical), quoted(t.name),
                               quoted(fs::absolute(t.recording).string()));
   fs::create_directories(dir);
-  write_file_atomically(dir + "/match.toml", s);
+  write_step_file(dir + "/match.toml", s);
   return dir + "/match.toml";
 }
 
@@ -127,7 +150,7 @@ Assessed assess(const Fit& f, const DiagnosisSpec& d, const std::string& dir, bo
     if (t.fitted) continue;
     const std::string hd = dir + "/held_out_" + t.name;
     const std::string file = write_held_out_match(f, m, t, d.trial_specific, hd);
-    const Fit h = fit(file, hd + "/fit", d.held_out_budget, d.seeds.front(), quiet);
+    const Fit h = fit(file, hd + "/fit", d.held_out_budget, d.seeds.front(), quiet, f.out + "/best.toml");
     a.held_out[t.name] = h.score;
     a.held_out_simulations += h.simulations;
   }
@@ -143,15 +166,15 @@ struct State {
 
 std::string write_candidate(const State& s, const std::string& base_name, const Mechanism& mech, const std::string& dir) {
   fs::create_directories(dir);
-  write_file_atomically(dir + "/model.toml",
+  write_step_file(dir + "/model.toml",
                         fmt::format("# kanegen diagnose: {} with the mechanism '{}' ({})\nname = {}\ninclude = {}\n",
                                     s.model, mech.name, mech.dir, quoted(base_name + "_" + mech.name),
                                     quoted_list({s.model, mech.dir + "/model.toml"})));
-  write_file_atomically(dir + "/scenario.toml",
+  write_step_file(dir + "/scenario.toml",
                         fmt::format("# kanegen diagnose: the fitted base with the mechanism '{}'\n"
                                     "format = \"kanegen.scenario/1\"\ninclude = {}\n\n[model]\nfile = \"model.toml\"\n",
                                     mech.name, quoted_list({s.assessed.fitted.out + "/best.toml", mech.dir + "/scenario.toml"})));
-  write_file_atomically(dir + "/match.toml",
+  write_step_file(dir + "/match.toml",
                         fmt::format("# kanegen diagnose: the base match with the mechanism '{}' and its numbers,\n"
                                     "# from the base's fit\nformat = \"kanegen.match/1\"\ninclude = {}\nscenario = \"scenario.toml\"\n\n"
                                     "[optimiser]\nfirst_population = \"around_start\"\nstart_spread = 0.05\n",
@@ -164,7 +187,7 @@ std::string write_candidate(const State& s, const std::string& base_name, const 
 // not the extra simulations'
 std::string write_control(const State& s, const std::string& dir) {
   fs::create_directories(dir);
-  write_file_atomically(dir + "/match.toml",
+  write_step_file(dir + "/match.toml",
                         fmt::format("# kanegen diagnose: the base match refitted from the base's fit, no mechanism\n"
                                     "format = \"kanegen.match/1\"\ninclude = {}\nscenario = {}\n\n"
                                     "[optimiser]\nfirst_population = \"around_start\"\nstart_spread = 0.05\n",
@@ -441,7 +464,8 @@ class Diagnosis {
   bool candidate(const Mechanism& mech, unsigned round, const std::string& base_name, Json& r, Assessed& a) {
     const std::string dir = fmt::format("{}/round_{}/{}", out_, round, mech.name);
     const std::string match = write_candidate(state_, base_name, mech, dir);
-    a = assess(fit(match, dir + "/fit", d_.fit_budget, d_.seeds.front(), quiet_), d_, dir, quiet_);
+    a = assess(fit(match, dir + "/fit", d_.fit_budget, d_.seeds.front(), quiet_, state_.assessed.fitted.out + "/best.toml"),
+               d_, dir, quiet_);
     simulations_ += a.fitted.simulations + a.held_out_simulations;
     const int n = new_numbers(match, state_.assessed.fitted.match);
     const double need_fit = spread_ + d_.rule.per_parameter * n, need_held = spread_;
@@ -461,7 +485,9 @@ class Diagnosis {
   bool round(unsigned round) {
     const ModelFacts base_model = model_of(state_.assessed.fitted.match);
     const std::string cdir = fmt::format("{}/round_{}/control", out_, round);
-    control_ = assess(fit(write_control(state_, cdir), cdir + "/fit", d_.fit_budget, d_.seeds.front(), quiet_), d_, cdir, quiet_);
+    control_ = assess(fit(write_control(state_, cdir), cdir + "/fit", d_.fit_budget, d_.seeds.front(), quiet_,
+                          state_.assessed.fitted.out + "/best.toml"),
+                      d_, cdir, quiet_);
     simulations_ += control_.fitted.simulations + control_.held_out_simulations;
     say(fmt::format("round {}, control: fit {:.4f} %, held out {:.4f} %", round, control_.fitted.score, control_.held_out_mean()));
     Json r = {{"round", round}, {"candidates", Json::array()}, {"skipped", Json::array()},

@@ -4,7 +4,7 @@
 # (which the engine never reads); the accepted candidate lowers the held-out score; a rerun resumes
 # from the files and gives the same diagnosis; kanegen residuals reads the base fit; a bad
 # diagnosis file is reported at its file:line:col; the lab's OpenSim files of a case, imported, are
-# the recording kanegen synthesize writes directly.
+# the recording kanegen synthesize writes directly; a step whose match file changed is refitted.
 #   diagnosis_test.sh KANEGEN SOURCE_DIR WORK_DIR
 set -euo pipefail
 kanegen=$1 src=$2 work=$3
@@ -33,6 +33,16 @@ a = json.load(open(f"{w}/first.json"))
 b = json.load(open(f"{w}/suite/compliant_knee/diagnosis.json"))
 assert a == b, "the resumed diagnosis differs"
 PY
+# a step whose match file changed is fitted again (and, deterministic, to the same diagnosis)
+null=$work/suite/null
+cp "$null/diagnosis.json" "$work/null_first.json"
+before=$(stat -c %Y "$null/base/seed_1/score.json")
+sleep 1
+echo "# edited" >> "$null/match.toml"
+"$kanegen" diagnose "$null/diagnosis.toml" -o "$null" --quiet > /dev/null
+[ "$(stat -c %Y "$null/base/seed_1/score.json")" -gt "$before" ] || { echo "a changed match file was not refitted"; exit 1; }
+python3 -c "import json, sys; a, b = (json.load(open(f)) for f in sys.argv[1:]); assert a['after'] == b['after'] and a['accepted'] == b['accepted']" \
+  "$work/null_first.json" "$null/diagnosis.json"
 base=$work/suite/compliant_knee/base/seed_1
 "$kanegen" residuals "$work/suite/compliant_knee/match.toml" --match-set "scenario=$base/best.toml" \
   --phase impact=0:0.05 --phase rest=0.05:end -o "$work/where.json"
