@@ -1,5 +1,6 @@
 // kanegen simulate MODEL --t-end T --out FILE.csv [--set name=value ...]
 #include <chrono>
+#include <filesystem>
 #include <cstdlib>
 #include <memory>
 
@@ -13,6 +14,8 @@
 #include "state.h"
 
 namespace kanegen::cli {
+
+namespace fs = std::filesystem;
 
 void set_by_name(const Model& m, State& s, const std::string& a) {
   auto eq = a.find('=');
@@ -85,7 +88,17 @@ void add_simulate_command(CLI::App& app) {
     io.atol = o->atol;
     io.method = o->method == "adams" ? IntegratorOptions::Method::adams : IntegratorOptions::Method::bdf;
     auto t0 = std::chrono::steady_clock::now();
-    IntegrationStats st = integrate(m, s.q, s.u, s.p, 0.0, o->t_end, o->dt, io, sample, inputs);
+    IntegrationStats st;
+    try {
+      st = integrate(m, s.q, s.u, s.p, 0.0, o->t_end, o->dt, io, sample, inputs);
+    } catch (const std::exception& e) {
+      // what was computed is kept, under a name that says it is incomplete
+      if (samples == 0) throw;
+      const fs::path out(o->out), kept = out.parent_path() / (out.stem().string() + ".incomplete" + out.extension().string());
+      csv.close_as(kept.string());
+      throw std::runtime_error(fmt::format("{}; {} {} up to t = {} in {}", e.what(), samples,
+                                           samples == 1 ? "sample is" : "samples are", row[0], kept.string()));
+    }
     double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     csv.close();
     fmt::print("{}: simulated 0 to {} s ({} DOF): {} samples, {} steps, {} RHS evaluations, {:.3f} s; wrote {}\n",

@@ -32,14 +32,16 @@ void CsvWriter::row(const std::vector<double>& v) {
   fmt::print(f_, "{}\n", line);
 }
 
-void CsvWriter::close() {
+void CsvWriter::close() { close_as(path_); }
+
+void CsvWriter::close_as(const std::string& path) {
   if (!f_) return;
   bool ok = std::fflush(f_) == 0;
   ok = std::fclose(f_) == 0 && ok;
   f_ = nullptr;
-  if (!ok || std::rename(tmp_.c_str(), path_.c_str()) != 0) {
+  if (!ok || std::rename(tmp_.c_str(), path.c_str()) != 0) {
     std::remove(tmp_.c_str());
-    throw std::runtime_error(fmt::format("{}: cannot write", path_));
+    throw std::runtime_error(fmt::format("{}: cannot write", path));
   }
 }
 

@@ -27,7 +27,33 @@ void add_counters(CvodeSession& s, EventLoopStats& st) {
   st.lin_rhs_evaluations += nfe_ls;
 }
 
-[[noreturn]] void throw_failure(CvodeSession& s, int flag, double t, long restarts) {
+// the state whose weighted local error estimate is the largest (the one that limits the step), or
+// the first that is not finite
+std::string limiting_state(CvodeSession& s, const std::vector<std::string>& names) {
+  const int n = static_cast<int>(N_VGetLength(s.vector()));
+  N_Vector ele = N_VClone(s.vector()), w = N_VClone(s.vector());
+  std::string out;
+  if (ele && w && CVodeGetEstLocalErrors(s.mem(), ele) == CV_SUCCESS && CVodeGetErrWeights(s.mem(), w) == CV_SUCCESS) {
+    const double *e = N_VGetArrayPointer(ele), *wt = N_VGetArrayPointer(w);
+    int worst = -1;
+    double largest = 0;
+    for (int i = 0; i < n && out.empty(); ++i) {
+      const double x = std::fabs(e[i]) * wt[i];
+      if (!std::isfinite(x)) worst = i, out = "not finite";
+      else if (x > largest) largest = x, worst = i;
+    }
+    if (worst >= 0) {
+      const std::string name = worst < static_cast<int>(names.size()) ? names[worst] : fmt::format("state {}", worst);
+      out = out.empty() ? fmt::format("the largest local error is in {} ({:.3g} of its tolerance)", name, largest)
+                        : fmt::format("the local error of {} is not finite", name);
+    }
+  }
+  if (ele) N_VDestroy(ele);
+  if (w) N_VDestroy(w);
+  return out;
+}
+
+[[noreturn]] void throw_failure(CvodeSession& s, int flag, double t, long restarts, const std::vector<std::string>& names) {
   char* name = CVodeGetReturnFlagName(flag);  // allocated by SUNDIALS
   const std::string text = name ? name : "?";
   std::free(name);
@@ -35,6 +61,10 @@ void add_counters(CvodeSession& s, EventLoopStats& st) {
   if (restarts > 0) msg += fmt::format("; {} restarts", restarts);
   msg += ")";
   if (!s.last_error().empty()) msg += ": " + s.last_error();
+  if (flag == CV_TOO_MUCH_WORK || flag == CV_ERR_FAILURE || flag == CV_CONV_FAILURE || flag == CV_TOO_CLOSE) {
+    const std::string why = limiting_state(s, names);
+    if (!why.empty()) msg += "; " + why;
+  }
   throw std::runtime_error(msg);
 }
 
@@ -63,8 +93,8 @@ EventLoopStats run_event_loop(CvodeSession& s, int nroots, const EventLoopOption
       }
       if (flag < 0) {
         st.t_final = t;
-        h.on_failure(t);
-        throw_failure(s, flag, t, st.restarts);
+        h.on_failure(t, flag);
+        throw_failure(s, flag, t, st.restarts, o.state_names);
       }
       if (flag != CV_ROOT_RETURN) break;
       ++st.events;

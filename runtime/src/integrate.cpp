@@ -21,7 +21,20 @@ struct RhsContext {
   const InputFunction* inputs;
   std::vector<double> r;
   std::exception_ptr error;
+  std::string rhs_failure;  // why the right-hand side last failed, in the model's terms
 };
+
+// why forward dynamics failed at t: the mass matrix, or the first derivative that is not finite
+std::string rhs_failure(const RhsContext& c, double t, const double* ydot, bool factorised) {
+  const Model& m = *c.model;
+  if (!factorised) return fmt::format("the mass matrix is not positive definite at t = {:.9g} (a body without mass?)", t);
+  for (int i = 0; i < m.nq() + m.nu(); ++i)
+    if (!std::isfinite(ydot[i])) {
+      const std::string name = i < m.nq() ? m.q_names()[i] : m.u_names()[i - m.nq()];
+      return fmt::format("{}' is not finite at t = {:.9g} (an input, a parameter or the state is not finite)", name, t);
+    }
+  return "";
+}
 
 // CVODE right-hand side: y' = [G(q, u); M^-1 F]
 int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
@@ -38,12 +51,11 @@ int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
       return -1;
     }
   }
-  if (!forward_dynamics(*c->model, *c->data, t, q, u, c->r.data(), c->p->data())) return 1;
+  const bool factorised = forward_dynamics(*c->model, *c->data, t, q, u, c->r.data(), c->p->data());
   for (int i = 0; i < nq; ++i) out[i] = c->data->qdot[i];
   for (int i = 0; i < nu; ++i) out[nq + i] = c->data->udot[i];
-  for (int i = 0; i < nq + nu; ++i)
-    if (!std::isfinite(out[i])) return 1;
-  return 0;
+  c->rhs_failure = rhs_failure(*c, t, out, factorised);
+  return c->rhs_failure.empty() ? 0 : 1;
 }
 
 }  // namespace
@@ -60,7 +72,7 @@ IntegrationStats integrate(const Model& model, const std::vector<double>& q0, co
   if (!(t_end >= t0)) throw std::invalid_argument("integrate: t_end is before t0");
 
   Data data(model);
-  RhsContext ctx{&model, &data, &p, &inputs, std::vector<double>(model.nr(), 0.0), nullptr};
+  RhsContext ctx{&model, &data, &p, &inputs, std::vector<double>(model.nr(), 0.0), nullptr, {}};
 
   CvodeSession s(n);
   double* y = s.y();
@@ -77,8 +89,11 @@ IntegrationStats integrate(const Model& model, const std::vector<double>& q0, co
     const double* y;
     int nq;
     bool on_output(double t) override { return *sample && !(*sample)(t, y, y + nq); }
-    void on_failure(double) override {
+    void on_failure(double t, int flag) override {
       if (ctx->error) std::rethrow_exception(ctx->error);
+      if ((flag == CV_FIRST_RHSFUNC_ERR || flag == CV_REPTD_RHSFUNC_ERR || flag == CV_UNREC_RHSFUNC_ERR) &&
+          !ctx->rhs_failure.empty())
+        throw std::runtime_error(fmt::format("the simulation stopped at t = {:.9g}: {}", t, ctx->rhs_failure));
     }
   } sampler;
   sampler.sample = &sample;
@@ -92,6 +107,8 @@ IntegrationStats integrate(const Model& model, const std::vector<double>& q0, co
   lo.t0 = t0;
   lo.t_end = t_end;
   lo.dt_out = dt_out;
+  lo.state_names = model.q_names();
+  lo.state_names.insert(lo.state_names.end(), model.u_names().begin(), model.u_names().end());
   const EventLoopStats ls = run_event_loop(s, 0, lo, sampler);
   stats.t_final = ls.t_final;
   stats.steps = ls.steps;

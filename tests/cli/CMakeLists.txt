@@ -18,3 +18,8 @@ set_tests_properties(examples_diagnosis PROPERTIES ENVIRONMENT "KANEGEN_CACHE_DI
 # kanegen cache list / clean
 add_test(NAME cli.cache_list_and_clean
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cache_test.sh $<TARGET_FILE:kanegen> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cache)
+
+# a failed simulation names its cause and keeps what it computed
+add_test(NAME cli.failed_simulation_keeps_its_samples
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/failure_test.sh $<TARGET_FILE:kanegen> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/failure)
+set_tests_properties(cli.failed_simulation_keeps_its_samples PROPERTIES ENVIRONMENT "KANEGEN_CACHE_DIR=${CMAKE_BINARY_DIR}/model-cache")

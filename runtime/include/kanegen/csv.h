@@ -17,6 +17,7 @@ class CsvWriter {
 
   void row(const std::vector<double>& values);  // (columns), each the shortest decimal that reads back exactly
   void close();                                 // flush and move into place; throws on failure
+  void close_as(const std::string& path);       // the same, to another path (e.g. what a failed run kept)
 
  private:
   std::string path_, tmp_;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "kanegen/cvode_session.h"
 
@@ -16,6 +17,8 @@ struct EventLoopOptions {
   // restarts from the last accepted state after repeated error-test or convergence failures,
   // allowed while each restart is later than the one before
   int max_restarts = 0;
+  // (n) the states' names, for the failure message (which state limits the step); empty: indices
+  std::vector<std::string> state_names;
 };
 
 // what the loop calls; every call returns true to end the integration there
@@ -28,8 +31,9 @@ class EventHandler {
   virtual bool on_root(double /*t*/, const int* /*found*/) { return false; }
   // an output time t reached (the state is in the session)
   virtual bool on_output(double t) = 0;
-  // CVODE failed at t: called before the loop throws (e.g. to rethrow a callback's own error)
-  virtual void on_failure(double /*t*/) {}
+  // CVODE failed at t with `flag`: called before the loop throws (e.g. to rethrow a callback's own
+  // error, or to say why the right-hand side failed)
+  virtual void on_failure(double /*t*/, int /*flag*/) {}
 };
 
 struct EventLoopStats {

@@ -109,7 +109,7 @@ class Run : public EventHandler {
     return false;
   }
 
-  void on_failure(double t) override { failed_at_ = t; }
+  void on_failure(double t, int) override { failed_at_ = t; }
   double failed_at() const { return failed_at_; }
 
   bool on_output(double t) override {
@@ -317,6 +317,10 @@ SimulationResult simulate(const Simulation& sim, const ModelState& initial) {
   lo.dt_out = sim.dt_out;
   lo.stop_at_output_times = true;
   lo.max_restarts = is.max_restarts;
+  lo.state_names = model.q_names();
+  lo.state_names.insert(lo.state_names.end(), model.u_names().begin(), model.u_names().end());
+  for (int k = 0; k < rhs.n_sec(); ++k) lo.state_names.push_back(fmt::format("theta_cc of generator {}", k));
+  lo.state_names.insert(lo.state_names.end(), {"impulse_y", "impulse_z"});
   EventLoopStats st;
   try {
     st = run_event_loop(s, rhs.n_roots(), lo, run);
