@@ -96,8 +96,8 @@ void add_simulate_command(CLI::App& app) {
       if (samples == 0) throw;
       const fs::path out(o->out), kept = out.parent_path() / (out.stem().string() + ".incomplete" + out.extension().string());
       csv.close_as(kept.string());
-      throw std::runtime_error(fmt::format("{}; {} {} up to t = {} in {}", e.what(), samples,
-                                           samples == 1 ? "sample is" : "samples are", row[0], kept.string()));
+      throw std::runtime_error(fmt::format("{}; kept {} sample{} (up to t = {}) in {}", e.what(), samples,
+                                           samples == 1 ? "" : "s", row[0], kept.string()));
     }
     double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     csv.close();
