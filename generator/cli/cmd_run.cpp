@@ -61,7 +61,20 @@ void add_run_command(CLI::App& app) {
       return;
     }
     const simulate::Simulation sim = simulate::resolve_simulation(file, m);
-    const simulate::SimulationResult r = simulate::simulate(sim, simulate::initial_state(sim));
+    simulate::SimulationResult r;
+    try {
+      r = simulate::simulate(sim, simulate::initial_state(sim));
+    } catch (const simulate::SimulationFailure& e) {
+      // what was computed is kept, under a name that says it is incomplete
+      if (e.rows().empty()) throw;
+      std::filesystem::create_directories(o->out);
+      simulate::SimulationResult partial;
+      partial.columns = e.columns();
+      partial.rows = e.rows();
+      simulate::write_timeseries(partial, o->out + "/timeseries.incomplete.csv");
+      throw std::runtime_error(fmt::format("{}; kept {} row{} (up to t = {}) in {}/timeseries.incomplete.csv", e.what(),
+                                           e.rows().size(), e.rows().size() == 1 ? "" : "s", e.rows().back().front(), o->out));
+    }
     std::filesystem::create_directories(o->out);
     simulate::write_timeseries(r, o->out + "/timeseries.csv");
     simulate::write_summary(r, o->out + "/summary.json");

@@ -325,7 +325,7 @@ SimulationResult simulate(const Simulation& sim, const ModelState& initial) {
   try {
     st = run_event_loop(s, rhs.n_roots(), lo, run);
   } catch (const std::runtime_error& e) {
-    throw SimulationFailure(e.what(), run.failed_at());
+    throw SimulationFailure(e.what(), run.failed_at(), res.columns, res.rows);
   }
   run.finish();
   // peak metrics: the time of each peak as its own metric after it

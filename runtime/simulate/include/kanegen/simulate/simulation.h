@@ -22,6 +22,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "kanegen/biomech/activation.h"
@@ -263,14 +264,20 @@ struct SimulationResult {
   const Metric* metric(const std::string& name) const;  // or null
 };
 
-// CVODE failed during a simulation at time t (s)
+// CVODE failed during a simulation at time t (s); columns and rows: the time series up to there
 class SimulationFailure : public std::runtime_error {
  public:
-  SimulationFailure(const std::string& what, double t) : std::runtime_error(what), t_(t) {}
+  SimulationFailure(const std::string& what, double t, std::vector<std::string> columns = {},
+                    std::vector<std::vector<double>> rows = {})
+      : std::runtime_error(what), t_(t), columns_(std::move(columns)), rows_(std::move(rows)) {}
   double t() const { return t_; }
+  const std::vector<std::string>& columns() const { return columns_; }
+  const std::vector<std::vector<double>>& rows() const { return rows_; }
 
  private:
   double t_;
+  std::vector<std::string> columns_;
+  std::vector<std::vector<double>> rows_;
 };
 
 // simulate from `initial`; throws SimulationFailure when CVODE fails
