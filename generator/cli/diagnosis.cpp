@@ -108,6 +108,9 @@ std::vector<std::string> parameter_entries(const fit::MatchSpec& m) {
   return out;
 }
 
+// every refit's search: its first population about the fit it starts from
+const char* const kSearchAboutTheStart = "[optimiser]\nfirst_population = \"around_start\"\nstart_spread = 0.05\n";
+
 // the held-out refit of trial t: the fit's values as the scenario, the trial's own sets at the
 // match level (they set the start and the bounds of the trial-specific numbers), the physical
 // numbers removed from the varied ones
@@ -121,11 +124,10 @@ std::string write_held_out_match(const Fit& f, const fit::MatchSpec& m, const fi
   std::string s = fmt::format("# kanegen diagnose: trial '{}' held out: {}'s fit with the physical numbers frozen,\n"
                               "# the trial-specific ones refitted from the trial's own state\n"
                               "format = \"kanegen.match/1\"\ninclude = [{}]\nscenario = {}\nset = {}\n\n"
-                              "[remove]\ntrial = {}\nparameter = {}\n\n[[trial]]\nname = {}\nrecording = {}\n\n"
-                              "[optimiser]\nfirst_population = \"around_start\"\nstart_spread = 0.05\n",
+                              "[remove]\ntrial = {}\nparameter = {}\n\n[[trial]]\nname = {}\nrecording = {}\n\n{}",
                               t.name, f.out, quoted(fs::absolute(f.match).string()), quoted(f.out + "/best.toml"),
                               quoted_list(sets), quoted_list(names), quoted_list(physical), quoted(t.name),
-                              quoted(fs::absolute(t.recording).string()));
+                              quoted(fs::absolute(t.recording).string()), kSearchAboutTheStart);
   fs::create_directories(dir);
   write_step_file(dir + "/match.toml", s);
   return dir + "/match.toml";
@@ -136,6 +138,7 @@ struct Assessed {
   Fit fitted;
   std::map<std::string, double> held_out;  // trial -> score after its refit
   long held_out_simulations = 0;
+  long simulations() const { return fitted.simulations + held_out_simulations; }
   double held_out_mean() const {
     double s = 0;
     for (const auto& [k, v] : held_out) s += v;
@@ -167,18 +170,18 @@ struct State {
 std::string write_candidate(const State& s, const std::string& base_name, const Mechanism& mech, const std::string& dir) {
   fs::create_directories(dir);
   write_step_file(dir + "/model.toml",
-                        fmt::format("# kanegen diagnose: {} with the mechanism '{}' ({})\nname = {}\ninclude = {}\n",
-                                    s.model, mech.name, mech.dir, quoted(base_name + "_" + mech.name),
-                                    quoted_list({s.model, mech.dir + "/model.toml"})));
+                  fmt::format("# kanegen diagnose: {} with the mechanism '{}' ({})\nname = {}\ninclude = {}\n",
+                              s.model, mech.name, mech.dir, quoted(base_name + "_" + mech.name),
+                              quoted_list({s.model, mech.dir + "/model.toml"})));
   write_step_file(dir + "/scenario.toml",
-                        fmt::format("# kanegen diagnose: the fitted base with the mechanism '{}'\n"
-                                    "format = \"kanegen.scenario/1\"\ninclude = {}\n\n[model]\nfile = \"model.toml\"\n",
-                                    mech.name, quoted_list({s.assessed.fitted.out + "/best.toml", mech.dir + "/scenario.toml"})));
+                  fmt::format("# kanegen diagnose: the fitted base with the mechanism '{}'\n"
+                              "format = \"kanegen.scenario/1\"\ninclude = {}\n\n[model]\nfile = \"model.toml\"\n",
+                              mech.name, quoted_list({s.assessed.fitted.out + "/best.toml", mech.dir + "/scenario.toml"})));
   write_step_file(dir + "/match.toml",
-                        fmt::format("# kanegen diagnose: the base match with the mechanism '{}' and its numbers,\n"
-                                    "# from the base's fit\nformat = \"kanegen.match/1\"\ninclude = {}\nscenario = \"scenario.toml\"\n\n"
-                                    "[optimiser]\nfirst_population = \"around_start\"\nstart_spread = 0.05\n",
-                                    mech.name, quoted_list({fs::absolute(s.assessed.fitted.match).string(), mech.dir + "/parameters.toml"})));
+                  fmt::format("# kanegen diagnose: the base match with the mechanism '{}' and its numbers,\n"
+                              "# from the base's fit\nformat = \"kanegen.match/1\"\ninclude = {}\nscenario = \"scenario.toml\"\n\n{}",
+                              mech.name, quoted_list({fs::absolute(s.assessed.fitted.match).string(), mech.dir + "/parameters.toml"}),
+                              kSearchAboutTheStart));
   return dir + "/match.toml";
 }
 
@@ -188,11 +191,10 @@ std::string write_candidate(const State& s, const std::string& base_name, const 
 std::string write_control(const State& s, const std::string& dir) {
   fs::create_directories(dir);
   write_step_file(dir + "/match.toml",
-                        fmt::format("# kanegen diagnose: the base match refitted from the base's fit, no mechanism\n"
-                                    "format = \"kanegen.match/1\"\ninclude = {}\nscenario = {}\n\n"
-                                    "[optimiser]\nfirst_population = \"around_start\"\nstart_spread = 0.05\n",
-                                    quoted_list({fs::absolute(s.assessed.fitted.match).string()}),
-                                    quoted(s.assessed.fitted.out + "/best.toml")));
+                  fmt::format("# kanegen diagnose: the base match refitted from the base's fit, no mechanism\n"
+                              "format = \"kanegen.match/1\"\ninclude = {}\nscenario = {}\n\n{}",
+                              quoted_list({fs::absolute(s.assessed.fitted.match).string()}),
+                              quoted(s.assessed.fitted.out + "/best.toml"), kSearchAboutTheStart));
   return dir + "/match.toml";
 }
 
@@ -446,7 +448,7 @@ class Diagnosis {
     state_.model = fs::absolute(simulate::scenario_model(simulate::ScenarioFile::load(m.scenario)).file).string();
     state_.assessed = assess(best, d_, out_ + "/base", quiet_);
     for (const Fit& f : seeds) simulations_ += f.simulations;
-    simulations_ += state_.assessed.held_out_simulations;
+    simulations_ += state_.assessed.held_out_simulations;  // the best seed's fit is counted above
     say(fmt::format("base: fit {:.4f} %, held out {:.4f} %, seed spread {:.4f}", best.score, state_.assessed.held_out_mean(), spread_));
     j_["base"] = {{"model", state_.model}, {"fit", best.score}, {"seeds", Json::array()}, {"spread", spread_},
                   {"held_out", held_out_json(state_.assessed)}, {"held_out_mean", state_.assessed.held_out_mean()}};
@@ -460,13 +462,20 @@ class Diagnosis {
   double fit_gain(const Assessed& a) const { return control_.fitted.score - a.fitted.score; }
   double held_gain(const Assessed& a) const { return control_.held_out_mean() - a.held_out_mean(); }
 
+  // a step of a round (a candidate or the control): fitted from the round's base fit, its held-out
+  // trials refitted, its simulations counted
+  Assessed refit(const std::string& match, const std::string& dir) {
+    const std::string from = state_.assessed.fitted.out + "/best.toml";
+    const Assessed a = assess(fit(match, dir + "/fit", d_.fit_budget, d_.seeds.front(), quiet_, from), d_, dir, quiet_);
+    simulations_ += a.simulations();
+    return a;
+  }
+
   // one candidate: its files, fit, held-out refits and the rule's verdict; its record in `r`
   bool candidate(const Mechanism& mech, unsigned round, const std::string& base_name, Json& r, Assessed& a) {
     const std::string dir = fmt::format("{}/round_{}/{}", out_, round, mech.name);
     const std::string match = write_candidate(state_, base_name, mech, dir);
-    a = assess(fit(match, dir + "/fit", d_.fit_budget, d_.seeds.front(), quiet_, state_.assessed.fitted.out + "/best.toml"),
-               d_, dir, quiet_);
-    simulations_ += a.fitted.simulations + a.held_out_simulations;
+    a = refit(match, dir);
     const int n = new_numbers(match, state_.assessed.fitted.match);
     const double need_fit = spread_ + d_.rule.per_parameter * n, need_held = spread_;
     const bool ok = fit_gain(a) > need_fit && (a.held_out.empty() || held_gain(a) > need_held);
@@ -485,10 +494,7 @@ class Diagnosis {
   bool round(unsigned round) {
     const ModelFacts base_model = model_of(state_.assessed.fitted.match);
     const std::string cdir = fmt::format("{}/round_{}/control", out_, round);
-    control_ = assess(fit(write_control(state_, cdir), cdir + "/fit", d_.fit_budget, d_.seeds.front(), quiet_,
-                          state_.assessed.fitted.out + "/best.toml"),
-                      d_, cdir, quiet_);
-    simulations_ += control_.fitted.simulations + control_.held_out_simulations;
+    control_ = refit(write_control(state_, cdir), cdir);
     say(fmt::format("round {}, control: fit {:.4f} %, held out {:.4f} %", round, control_.fitted.score, control_.held_out_mean()));
     Json r = {{"round", round}, {"candidates", Json::array()}, {"skipped", Json::array()},
               {"control", {{"fit", control_.fitted.score}, {"held_out", held_out_json(control_)},
