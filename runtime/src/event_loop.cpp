@@ -28,32 +28,26 @@ void add_counters(CvodeSession& s, EventLoopStats& st) {
 }
 
 // the state whose weighted local error estimate is the largest (the one that limits the step), or
-// the first that is not finite
-std::string limiting_state(CvodeSession& s, const std::vector<std::string>& names) {
-  const int n = static_cast<int>(N_VGetLength(s.vector()));
+// the first whose estimate is not finite; empty when CVODE has no estimate
+std::string limiting_state(CvodeSession& s, const std::function<std::string(int)>& state_name) {
   N_Vector ele = N_VClone(s.vector()), w = N_VClone(s.vector());
-  std::string out;
+  int worst = -1;
+  double largest = 0;
   if (ele && w && CVodeGetEstLocalErrors(s.mem(), ele) == CV_SUCCESS && CVodeGetErrWeights(s.mem(), w) == CV_SUCCESS) {
     const double *e = N_VGetArrayPointer(ele), *wt = N_VGetArrayPointer(w);
-    int worst = -1;
-    double largest = 0;
-    for (int i = 0; i < n && out.empty(); ++i) {
-      const double x = std::fabs(e[i]) * wt[i];
-      if (!std::isfinite(x)) worst = i, out = "not finite";
-      else if (x > largest) largest = x, worst = i;
-    }
-    if (worst >= 0) {
-      const std::string name = worst < static_cast<int>(names.size()) ? names[worst] : fmt::format("state {}", worst);
-      out = out.empty() ? fmt::format("the largest local error is in {} ({:.3g} of its tolerance)", name, largest)
-                        : fmt::format("the local error of {} is not finite", name);
-    }
+    for (int i = 0, n = static_cast<int>(N_VGetLength(ele)); i < n && std::isfinite(largest); ++i)
+      if (const double x = std::fabs(e[i]) * wt[i]; !(x <= largest)) largest = x, worst = i;
   }
   if (ele) N_VDestroy(ele);
   if (w) N_VDestroy(w);
-  return out;
+  if (worst < 0) return "";
+  const std::string name = state_name ? state_name(worst) : fmt::format("state {}", worst);
+  return std::isfinite(largest) ? fmt::format("the largest local error is in {} ({:.3g} of its tolerance)", name, largest)
+                                : fmt::format("the local error of {} is not finite", name);
 }
 
-[[noreturn]] void throw_failure(CvodeSession& s, int flag, double t, long restarts, const std::vector<std::string>& names) {
+[[noreturn]] void throw_failure(CvodeSession& s, int flag, double t, long restarts,
+                                const std::function<std::string(int)>& state_name) {
   char* name = CVodeGetReturnFlagName(flag);  // allocated by SUNDIALS
   const std::string text = name ? name : "?";
   std::free(name);
@@ -62,7 +56,7 @@ std::string limiting_state(CvodeSession& s, const std::vector<std::string>& name
   msg += ")";
   if (!s.last_error().empty()) msg += ": " + s.last_error();
   if (flag == CV_TOO_MUCH_WORK || flag == CV_ERR_FAILURE || flag == CV_CONV_FAILURE || flag == CV_TOO_CLOSE) {
-    const std::string why = limiting_state(s, names);
+    const std::string why = limiting_state(s, state_name);
     if (!why.empty()) msg += "; " + why;
   }
   throw std::runtime_error(msg);
@@ -94,7 +88,7 @@ EventLoopStats run_event_loop(CvodeSession& s, int nroots, const EventLoopOption
       if (flag < 0) {
         st.t_final = t;
         h.on_failure(t, flag);
-        throw_failure(s, flag, t, st.restarts, o.state_names);
+        throw_failure(s, flag, t, st.restarts, o.state_name);
       }
       if (flag != CV_ROOT_RETURN) break;
       ++st.events;

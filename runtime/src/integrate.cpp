@@ -21,7 +21,7 @@ struct RhsContext {
   const InputFunction* inputs;
   std::vector<double> r;
   std::exception_ptr error;
-  std::string rhs_failure;  // why the right-hand side last failed, in the model's terms
+  std::string rhs_failure;  // why the right-hand side failed, in the model's terms (its last failure)
 };
 
 // why forward dynamics failed at t: the mass matrix, or the first derivative that is not finite
@@ -54,8 +54,11 @@ int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
   const bool factorised = forward_dynamics(*c->model, *c->data, t, q, u, c->r.data(), c->p->data());
   for (int i = 0; i < nq; ++i) out[i] = c->data->qdot[i];
   for (int i = 0; i < nu; ++i) out[nq + i] = c->data->udot[i];
+  bool finite = factorised;
+  for (int i = 0; i < nq + nu && finite; ++i) finite = std::isfinite(out[i]);
+  if (finite) return 0;
   c->rhs_failure = rhs_failure(*c, t, out, factorised);
-  return c->rhs_failure.empty() ? 0 : 1;
+  return 1;
 }
 
 }  // namespace
@@ -107,8 +110,7 @@ IntegrationStats integrate(const Model& model, const std::vector<double>& q0, co
   lo.t0 = t0;
   lo.t_end = t_end;
   lo.dt_out = dt_out;
-  lo.state_names = model.q_names();
-  lo.state_names.insert(lo.state_names.end(), model.u_names().begin(), model.u_names().end());
+  lo.state_name = [&model](int i) { return i < model.nq() ? model.q_names()[i] : model.u_names()[i - model.nq()]; };
   const EventLoopStats ls = run_event_loop(s, 0, lo, sampler);
   stats.t_final = ls.t_final;
   stats.steps = ls.steps;

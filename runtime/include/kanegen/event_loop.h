@@ -3,8 +3,8 @@
 // simulation (kanegen::simulate) handles contact events through it.
 #pragma once
 
+#include <functional>
 #include <string>
-#include <vector>
 
 #include "kanegen/cvode_session.h"
 
@@ -17,8 +17,8 @@ struct EventLoopOptions {
   // restarts from the last accepted state after repeated error-test or convergence failures,
   // allowed while each restart is later than the one before
   int max_restarts = 0;
-  // (n) the states' names, for the failure message (which state limits the step); empty: indices
-  std::vector<std::string> state_names;
+  // the name of state i, for the failure message (which state limits the step); empty: its index
+  std::function<std::string(int)> state_name;
 };
 
 // what the loop calls; every call returns true to end the integration there

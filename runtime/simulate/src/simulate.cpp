@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -317,15 +318,18 @@ SimulationResult simulate(const Simulation& sim, const ModelState& initial) {
   lo.dt_out = sim.dt_out;
   lo.stop_at_output_times = true;
   lo.max_restarts = is.max_restarts;
-  lo.state_names = model.q_names();
-  lo.state_names.insert(lo.state_names.end(), model.u_names().begin(), model.u_names().end());
-  for (int k = 0; k < rhs.n_sec(); ++k) lo.state_names.push_back(fmt::format("theta_cc of generator {}", k));
-  lo.state_names.insert(lo.state_names.end(), {"impulse_y", "impulse_z"});
+  lo.state_name = [&model, &rhs](int i) -> std::string {
+    const int nq = model.nq(), nu = model.nu();
+    if (i < nq) return model.q_names()[i];
+    if (i < nq + nu) return model.u_names()[i - nq];
+    if (i < rhs.impulse_index()) return fmt::format("theta_cc of generator {}", i - nq - nu);
+    return i == rhs.impulse_index() ? "impulse_y" : "impulse_z";
+  };
   EventLoopStats st;
   try {
     st = run_event_loop(s, rhs.n_roots(), lo, run);
   } catch (const std::runtime_error& e) {
-    throw SimulationFailure(e.what(), run.failed_at(), res.columns, res.rows);
+    throw SimulationFailure(e.what(), run.failed_at(), std::move(res.columns), std::move(res.rows));
   }
   run.finish();
   // peak metrics: the time of each peak as its own metric after it
