@@ -27,6 +27,7 @@ add_executable(kanegen
   cli/main.cpp
   cli/cmd_generate.cpp
   cli/cmd_simulate.cpp
+  cli/state.cpp
   cli/cmd_eval.cpp
   cli/cmd_spectral.cpp
   cli/cmd_import.cpp

@@ -22,6 +22,7 @@
 #include "kanegen/data/sagittal.h"
 #include "kanegen/data/storage.h"
 #include "kanegen/data/trc.h"
+#include "state.h"
 
 namespace kanegen::cli {
 
@@ -65,25 +66,6 @@ std::string default_name(const ImportOpts& o) {
   return fs::path(first).stem().string();
 }
 
-// --event NAME=SECONDS: the lab's own marking of an event (e.g. from a video or its event file)
-std::string event_name(const std::string& arg) {
-  const auto eq = arg.find('=');
-  if (eq == std::string::npos || eq == 0) throw DataError("--event '" + arg + "': expected NAME=SECONDS");
-  return arg.substr(0, eq);
-}
-
-double event_time(const std::string& arg) {
-  const std::string text = arg.substr(arg.find('=') + 1);
-  std::size_t used = 0;
-  double t = NAN;
-  try {
-    t = std::stod(text, &used);
-  } catch (const std::exception&) {
-  }
-  if (used != text.size() || !std::isfinite(t)) throw DataError("--event '" + arg + "': '" + text + "' is not a time in seconds");
-  return t;
-}
-
 Recording imported(const ImportOpts& o) {
   if (o.trc.empty() && o.mot.empty() && o.c3d.empty()) throw DataError("recording import: give at least one of --trc, --mot, --c3d");
   Recording r;
@@ -94,7 +76,10 @@ Recording imported(const ImportOpts& o) {
   if (!o.trc.empty()) put_table(r, data::read_trc(o.trc));
   for (const auto& m : o.mot) put_table(r, data::read_storage(m));
   if (!o.c3d.empty()) put_table(r, data::read_c3d(o.c3d).table);
-  for (const auto& e : o.events) r.events[event_name(e)] = event_time(e);
+  for (const auto& e : o.events) {  // the lab's own marks (e.g. from a video or its event file)
+    const auto [name, t] = name_and_number("--event", e, "a time in seconds", true);
+    r.events[name] = t;
+  }
   return r;
 }
 

@@ -17,27 +17,6 @@ namespace kanegen::cli {
 
 namespace fs = std::filesystem;
 
-void set_by_name(const Model& m, State& s, const std::string& a) {
-  auto eq = a.find('=');
-  if (eq == std::string::npos || eq == 0) throw std::runtime_error(fmt::format("--set '{}': expected name=value", a));
-  std::string name = a.substr(0, eq), text = a.substr(eq + 1);
-  char* end = nullptr;
-  double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0') throw std::runtime_error(fmt::format("--set '{}': '{}' is not a number", a, text));
-  if (int i = m.parameter_index(name); i >= 0) {
-    s.p[i] = v;
-  } else if (int i = m.q_index(name); i >= 0) {
-    s.q[i] = v;
-  } else if (int i = m.u_index(name); i >= 0) {
-    s.u[i] = v;
-  } else if (int i = m.input_index(name); i >= 0) {
-    s.r[i] = v;
-  } else {
-    throw std::runtime_error(fmt::format("--set '{}': model '{}' has no parameter, coordinate, speed or input '{}'", a,
-                                         m.name(), name));
-  }
-}
-
 void add_simulate_command(CLI::App& app) {
   struct Opts {
     std::string model, out;

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "kanegen/model.h"
@@ -17,5 +18,11 @@ struct State {
 
 // "name=value": a parameter, coordinate, speed or input of the model; throws with what is wrong
 void set_by_name(const Model& m, State& s, const std::string& assignment);
+
+// "name=number" given to a command-line option (e.g. "--set"); throws "OPTION 'ARG': expected
+// name=value", or "OPTION 'ARG': 'TEXT' is not KIND" for a number that is not one (or is not
+// finite, with finite_only)
+std::pair<std::string, double> name_and_number(const std::string& option, const std::string& arg, const std::string& kind,
+                                               bool finite_only = false);
 
 }  // namespace kanegen::cli

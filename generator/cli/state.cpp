@@ -1,0 +1,39 @@
+#include "state.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+namespace kanegen::cli {
+
+std::pair<std::string, double> name_and_number(const std::string& option, const std::string& arg, const std::string& kind,
+                                               bool finite_only) {
+  const auto eq = arg.find('=');
+  if (eq == std::string::npos || eq == 0) throw std::runtime_error(fmt::format("{} '{}': expected name=value", option, arg));
+  const std::string text = arg.substr(eq + 1);
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || (finite_only && !std::isfinite(v)))
+    throw std::runtime_error(fmt::format("{} '{}': '{}' is not {}", option, arg, text, kind));
+  return {arg.substr(0, eq), v};
+}
+
+void set_by_name(const Model& m, State& s, const std::string& a) {
+  const auto [name, v] = name_and_number("--set", a, "a number");
+  if (int i = m.parameter_index(name); i >= 0) {
+    s.p[i] = v;
+  } else if (int i = m.q_index(name); i >= 0) {
+    s.q[i] = v;
+  } else if (int i = m.u_index(name); i >= 0) {
+    s.u[i] = v;
+  } else if (int i = m.input_index(name); i >= 0) {
+    s.r[i] = v;
+  } else {
+    throw std::runtime_error(fmt::format("--set '{}': model '{}' has no parameter, coordinate, speed or input '{}'", a,
+                                         m.name(), name));
+  }
+}
+
+}  // namespace kanegen::cli
