@@ -516,37 +516,69 @@ class KanesMethod {
     for (size_t r = 0; r < nu_; ++r) a = add(a, scale(s_.udot[r], pk_[p].v_r[r]));
     return a;
   }
-  ex total_mass() {
-    ex m = 0;
-    for (const Body& b : s_.bodies) m += b.mass;
-    return m;
+  // the bodies an output sums over
+  std::vector<const Body*> bodies_of(const Output& o) const {
+    std::vector<const Body*> out;
+    if (o.bodies.empty())
+      for (const Body& b : s_.bodies) out.push_back(&b);
+    for (int b : o.bodies) out.push_back(&s_.bodies[b]);
+    return out;
   }
-  Vec3 com(int which) {  // 0 position, 1 velocity, 2 acceleration
+  Vec3 com(const std::vector<const Body*>& bodies, int which) {  // 0 position, 1 velocity, 2 acceleration
     Vec3 sum = zero3();
-    for (const Body& b : s_.bodies) {
-      Vec3 x = which == 0 ? pk_[b.mass_centre].r : which == 1 ? pk_[b.mass_centre].v : acceleration(b.mass_centre);
-      sum = add(sum, scale(b.mass, x));
+    ex mass = 0;
+    for (const Body* b : bodies) {
+      int c = b->mass_centre;
+      Vec3 x = which == 0 ? pk_[c].r : which == 1 ? pk_[c].v : acceleration(c);
+      sum = add(sum, scale(b->mass, x));
+      mass += b->mass;
     }
-    return scale(1 / define(total_mass()), sum);
+    return scale(1 / define(mass), sum);
   }
-  ex kinetic_energy() {
+  ex kinetic_energy(const std::vector<const Body*>& bodies) {
     ex ke = 0;
-    for (const Body& b : s_.bodies) {
-      const Vec3& w = fk_[b.frame].w;
-      ke += b.mass * dot(pk_[b.mass_centre].v, pk_[b.mass_centre].v) + dot(w, mul(b.inertia, w));
+    for (const Body* b : bodies) {
+      const Vec3& w = fk_[b->frame].w;
+      const Vec3& v = pk_[b->mass_centre].v;
+      ke += b->mass * dot(v, v) + dot(w, mul(b->inertia, w));
     }
     return ke / 2;
   }
-  ex gravity_energy() {
+  ex gravity_energy(const std::vector<const Body*>& bodies) {
     ex pe = 0;
-    for (const Body& b : s_.bodies) pe -= b.mass * dot(s_.gravity, pk_[b.mass_centre].r);
+    for (const Body* b : bodies) pe -= b->mass * dot(s_.gravity, pk_[b->mass_centre].r);
     return pe;
+  }
+  // every [[spring]]: k (L - l0)^2 / 2, or k |r_a - r_b|^2 / 2 without a rest length; every
+  // torsional spring's V
+  ex elastic_energy() {
+    ex v = 0;
+    for (const Spring& sp : s_.springs) {
+      Vec3 d = sub(pk_[sp.a].r, pk_[sp.b].r);
+      ex stretch2 = sp.has_rest_length ? GiNaC::pow(GiNaC::sqrt(dot(d, d)) - sp.rest_length, 2) : dot(d, d);
+      v += sp.stiffness * stretch2 / 2;
+    }
+    for (const TorsionalSpring& ts : s_.torsional_springs) v += ts.energy;
+    return v;
+  }
+  ex kinetic_energy() { return kinetic_energy(bodies_of(Output{})); }
+  ex gravity_energy() { return gravity_energy(bodies_of(Output{})); }
+  // H about point `about` (-1: the bodies' mass centre): sum of m (r - r_about) x v + R I w
+  Vec3 angular_momentum(const std::vector<const Body*>& bodies, int about) {
+    Vec3 c = about >= 0 ? pk_[about].r : define(com(bodies, 0));
+    Vec3 h = zero3();
+    for (const Body* b : bodies) {
+      const PointKin& k = pk_[b->mass_centre];
+      const FrameKin& f = fk_[b->frame];
+      h = add(h, add(scale(b->mass, cross(sub(k.r, c), k.v)), mul(f.R, mul(b->inertia, f.w))));
+    }
+    return h;
   }
 
   void outputs() {
     using K = Output::Kind;
     GiNaC::exmap known;
-    bool has_ke = false, has_pe = false;
+    bool has_ke = false, has_pe = false, has_ee = false;
     for (const Output& o : s_.outputs) {
       Vec3 v = zero3();
       ex value;
@@ -555,23 +587,16 @@ class KanesMethod {
         case K::point_velocity: v = pk_[o.point].v; break;
         case K::point_acceleration: v = acceleration(o.point); break;
         case K::angular_velocity: v = to_newtonian(o.frame_of, fk_[o.frame_of].w); break;
-        case K::com_position: v = com(0); break;
-        case K::com_velocity: v = com(1); break;
-        case K::com_acceleration: v = com(2); break;
+        case K::com_position: v = com(bodies_of(o), 0); break;
+        case K::com_velocity: v = com(bodies_of(o), 1); break;
+        case K::com_acceleration: v = com(bodies_of(o), 2); break;
         case K::linear_momentum:
-          for (const Body& b : s_.bodies) v = add(v, scale(b.mass, pk_[b.mass_centre].v));
+          for (const Body* b : bodies_of(o)) v = add(v, scale(b->mass, pk_[b->mass_centre].v));
           break;
-        case K::angular_momentum: {
-          Vec3 c = define(com(0));
-          for (const Body& b : s_.bodies) {
-            const PointKin& k = pk_[b.mass_centre];
-            const FrameKin& f = fk_[b.frame];
-            v = add(v, add(scale(b.mass, cross(sub(k.r, c), k.v)), mul(f.R, mul(b.inertia, f.w))));
-          }
-          break;
-        }
-        case K::kinetic_energy: value = kinetic_energy(); break;
-        case K::gravity_energy: value = gravity_energy(); break;
+        case K::angular_momentum: v = angular_momentum(bodies_of(o), o.about); break;
+        case K::kinetic_energy: value = kinetic_energy(bodies_of(o)); break;
+        case K::gravity_energy: value = gravity_energy(bodies_of(o)); break;
+        case K::elastic_energy: value = elastic_energy(); break;
         case K::expr: {
           if (o.expr.has(s_.kinetic_energy) && !has_ke) {
             known[s_.kinetic_energy] = define(kinetic_energy());
@@ -581,11 +606,16 @@ class KanesMethod {
             known[s_.gravity_energy] = define(gravity_energy());
             has_pe = true;
           }
+          if (o.expr.has(s_.elastic_energy) && !has_ee) {
+            known[s_.elastic_energy] = define(elastic_energy());
+            has_ee = true;
+          }
           value = o.expr.subs(known);
           break;
         }
       }
-      bool vector_kind = o.kind != K::expr && o.kind != K::kinetic_energy && o.kind != K::gravity_energy;
+      bool vector_kind = o.kind != K::expr && o.kind != K::kinetic_energy && o.kind != K::gravity_energy &&
+                         o.kind != K::elastic_energy;
       if (vector_kind) value = to_frame(o.frame, v)[o.component];
       value = define(value);
       known[o.sym] = value;

@@ -27,7 +27,7 @@ namespace fs = std::filesystem;
 // the element kinds a model file holds, in the order they are merged
 const std::vector<std::string> kKinds = {"parameter", "constant", "coordinate", "input",  "variable",
                                          "frame",     "body",     "point",      "joint",  "force",
-                                         "torque",    "spring",   "output",   "output_group"};
+                                         "torque",    "spring",   "torsional_spring", "output", "output_group"};
 
 SourceLoc loc_of(const toml::node& n, const std::string& fallback_file) {
   const auto& s = n.source();
@@ -418,6 +418,68 @@ std::vector<char> components(const Fields& f, const std::string& owner) {
   return out;
 }
 
+// the keys each quantity takes beside name, quantity and description; any other is an error
+const std::map<std::string, std::set<std::string>>& output_keys() {
+  static const std::set<std::string> point = {"point", "frame", "components"};
+  static const std::set<std::string> bodies = {"body", "bodies", "subtree", "frame", "components"};
+  static const std::set<std::string> scalar_of_bodies = {"body", "bodies", "subtree"};
+  static const std::map<std::string, std::set<std::string>> keys = {
+      {"position", point},
+      {"velocity", point},
+      {"acceleration", point},
+      {"angular_velocity", {"body", "frame", "components"}},
+      {"mass_centre_position", bodies},
+      {"mass_centre_velocity", bodies},
+      {"mass_centre_acceleration", bodies},
+      {"linear_momentum", bodies},
+      {"angular_momentum", {"body", "bodies", "subtree", "point", "frame", "components"}},
+      {"kinetic_energy", scalar_of_bodies},
+      {"gravity_energy", scalar_of_bodies},
+      {"elastic_energy", {}}};
+  return keys;
+}
+
+OutputSpec output_spec(const Element& e, const std::string& newtonian) {
+  Fields f(e);
+  f.only({"expr", "quantity", "point", "body", "bodies", "subtree", "frame", "components"});
+  OutputSpec o;
+  o.name = e.name;
+  o.loc = e.loc;
+  if (f.has("expr") == f.has("quantity"))
+    throw ModelError(e.loc, fmt::format("output '{}': give exactly one of 'expr' and 'quantity'", e.name));
+  o.expr = f.expr("expr");
+  o.quantity = f.str("quantity");
+  std::set<std::string> allowed;
+  if (o.quantity.empty()) {
+    allowed = {"expr"};
+  } else {
+    auto k = output_keys().find(o.quantity);
+    if (k == output_keys().end()) {
+      std::string known;
+      for (const auto& [name, keys] : output_keys()) known += (known.empty() ? "" : ", ") + name;
+      throw ModelError(f.loc("quantity"), fmt::format("output '{}': unknown quantity '{}' ({})", e.name, o.quantity, known));
+    }
+    allowed = k->second;
+    allowed.insert("quantity");
+  }
+  for (const char* key : {"expr", "quantity", "point", "body", "bodies", "subtree", "frame", "components"})
+    if (f.has(key) && !allowed.count(key))
+      throw ModelError(f.loc(key), fmt::format("output '{}': '{}' does not apply to {}", e.name, key,
+                                               o.quantity.empty() ? "an expression" : "quantity '" + o.quantity + "'"));
+  int selections = f.has("bodies") + f.has("subtree") + (f.has("body") && o.quantity != "angular_velocity");
+  if (selections > 1)
+    throw ModelError(e.loc, fmt::format("output '{}': give at most one of 'body', 'bodies' and 'subtree'", e.name));
+  o.point = f.str("point");
+  o.body = f.str("body");
+  o.bodies = f.strings("bodies");
+  if (f.has("bodies") && o.bodies.empty())
+    throw ModelError(f.loc("bodies"), fmt::format("output '{}': 'bodies' names no body", e.name));
+  o.subtree = f.str("subtree");
+  o.frame = f.str("frame", newtonian);
+  o.components = components(f, e.name);
+  return o;
+}
+
 ModelSpec build_spec(Merged& m, const std::string& path) {
   ModelSpec s;
   s.file = path;
@@ -636,22 +698,20 @@ ModelSpec build_spec(Merged& m, const std::string& path) {
     sp.rest_length = f.expr("rest_length");
     s.springs.push_back(sp);
   }
-  for (const Element& e : m.by_kind["output"]) {
+  for (const Element& e : m.by_kind["torsional_spring"]) {
     Fields f(e);
-    f.only({"expr", "quantity", "point", "body", "frame", "components"});
-    OutputSpec o;
-    o.name = e.name;
-    o.loc = e.loc;
-    if (f.has("expr") == f.has("quantity"))
-      throw ModelError(e.loc, fmt::format("output '{}': give exactly one of 'expr' and 'quantity'", e.name));
-    o.expr = f.expr("expr");
-    o.quantity = f.str("quantity");
-    o.point = f.str("point");
-    o.body = f.str("body");
-    o.frame = f.str("frame", s.newtonian);
-    o.components = components(f, e.name);
-    s.outputs.push_back(o);
+    f.only({"joint", "stiffness", "elastic_torque", "energy", "damping", "rest_angle"});
+    if (f.has("stiffness") == f.has("elastic_torque"))
+      throw ModelError(e.loc, fmt::format("torsional_spring '{}': give exactly one of 'stiffness' and 'elastic_torque'",
+                                          e.name));
+    if (f.has("energy") && !f.has("elastic_torque"))
+      throw ModelError(f.loc("energy"), fmt::format("torsional_spring '{}': 'energy' goes with 'elastic_torque' (a "
+                                                    "linear spring's energy is k deflection^2 / 2)", e.name));
+    s.torsional_springs.push_back({e.name, f.str("joint", "", true), f.expr("stiffness"), f.expr("elastic_torque"),
+                                   f.expr("energy"), f.expr("damping", false, "0"), f.expr("rest_angle", false, "0"),
+                                   e.loc});
   }
+  for (const Element& e : m.by_kind["output"]) s.outputs.push_back(output_spec(e, s.newtonian));
   for (const Element& e : m.by_kind["output_group"]) {
     Fields f(e);
     f.only({"outputs"});

@@ -29,6 +29,7 @@ enum Dep : unsigned {
 const std::set<std::string> kReserved = {
     "t", "Pi", "I", "Euler", "Catalan", "sin", "cos", "tan", "exp", "log", "sqrt", "abs", "asin", "acos",
     "atan", "atan2", "sinh", "cosh", "tanh", "step", "pow", "kinetic_energy", "gravity_energy",
+    "elastic_energy", "deflection",
     // C++ words a generated name could collide with
     "double", "const", "int", "return", "if", "else",
     "for", "while", "auto", "static", "void", "struct", "class", "namespace", "std", "new", "delete"};
@@ -51,6 +52,7 @@ class Builder {
     build_tree();
     build_loads();
     build_outputs();
+    check_elastic_energy_defined();
     build_output_groups();
     check_coordinates_used();
     return std::move(sys_);
@@ -438,6 +440,8 @@ class Builder {
     int origin = add_point(j.child + ".origin", parent, base, s);
     sys_.frames.push_back(Frame{j.child, parent, rot, origin});
     int child = static_cast<int>(sys_.frames.size()) - 1;
+    if (j.type == JointType::pin || j.type == JointType::compliant)
+      joint_axes_[j.name] = JointAxis{parent, child, ax, rot.back().angle};
     // compliant: spring-damper between the two joint points, along the parent's axes
     if (j.type == JointType::compliant) {
       int parent_pt = base;
@@ -550,6 +554,7 @@ class Builder {
       if (!t.reaction.empty()) T.reaction = frame_ref(t.reaction, t.loc, what);
       sys_.torques.push_back(T);
     }
+    for (const auto& ts : spec_.torsional_springs) build_torsional_spring(ts);
     for (const auto& s : spec_.springs) {
       std::string what = fmt::format("spring '{}'", s.name);
       sys_.springs.push_back(Spring{s.name, resolve_point_or_origin(s.points[0], s.loc),
@@ -561,6 +566,88 @@ class Builder {
     }
   }
 
+  // the torque about a pin or compliant joint's axis, on the child and (reaction) on the parent,
+  // and its energy V(deflection) = -integral of the elastic torque from 0
+  void build_torsional_spring(const TorsionalSpringSpec& ts) {
+    std::string what = fmt::format("torsional_spring '{}'", ts.name);
+    auto j = joint_axes_.find(ts.joint);
+    if (j == joint_axes_.end())
+      throw ModelError(ts.loc, fmt::format("{}: '{}' is not a pin or compliant joint", what, ts.joint));
+    const JointAxis& axis = j->second;
+    ex deflection = axis.angle - parse(ts.rest_angle, kStatic, what + " rest_angle");
+    ex rate = 0;  // d(angle)/dt = sum of d(angle)/dq q' + d(angle)/dt
+    for (size_t i = 0; i < sys_.q.size(); ++i) rate += axis.angle.diff(sys_.q[i]) * sys_.qdot[i];
+    rate += axis.angle.diff(sys_.t);
+    realsymbol d("deflection");
+    ex elastic, energy;
+    if (!ts.stiffness.text.empty()) {
+      ex k = parse(ts.stiffness, kStatic, what + " stiffness");
+      elastic = -k * d;
+      energy = k * d * d / 2;
+    } else {
+      elastic = parse_with(ts.elastic_torque, kGeometry, what + " elastic_torque", "deflection", d);
+      energy = ts.energy.text.empty() ? torsional_energy(elastic, d, ts, what)
+                                      : checked_energy(ts, elastic, d, what);
+    }
+    ex damping = parse(ts.damping, kLoad, what + " damping");
+    Vec3 torque{0, 0, 0};
+    torque[axis.axis] = elastic.subs(d == deflection) - damping * rate;
+    sys_.torques.push_back(Torque{ts.name, axis.child, axis.child, axis.parent, torque});
+    sys_.torsional_springs.push_back(TorsionalSpring{ts.name, energy.subs(d == deflection)});
+  }
+  // V(d) = -integral_0^d tau(s) ds where GiNaC integrates it in closed form (polynomials)
+  ex torsional_energy(const ex& elastic, const realsymbol& d, const TorsionalSpringSpec& ts, const std::string& what) {
+    realsymbol s("s");
+    ex v = GiNaC::integral(s, 0, d, -elastic.subs(d == s)).eval_integ();
+    if (v.has(s) || GiNaC::is_a<GiNaC::integral>(v) || has_integral(v))
+      throw ModelError(ts.elastic_torque.loc, fmt::format("{}: the energy of this elastic_torque has no closed form "
+                                                          "here: give 'energy' (of deflection)", what));
+    return v.expand();
+  }
+  static bool has_integral(const ex& e) {
+    if (GiNaC::is_a<GiNaC::integral>(e)) return true;
+    for (size_t i = 0; i < e.nops(); ++i)
+      if (has_integral(e.op(i))) return true;
+    return false;
+  }
+  // a given energy must be the elastic torque's potential: dV/d(deflection) = -tau, checked at sample
+  // deflections and the parameters' defaults
+  ex checked_energy(const TorsionalSpringSpec& ts, const ex& elastic, const realsymbol& d, const std::string& what) {
+    ex v = parse_with(ts.energy, kStatic, what + " energy", "deflection", d);
+    ex residual = v.diff(d) + elastic;
+    GiNaC::exmap at;
+    for (size_t i = 0; i < sys_.p.size(); ++i) at[sys_.p[i]] = sys_.p_defaults[i];
+    for (double x : {-0.7, -0.1, 0.05, 0.3, 1.1}) {
+      at[d] = x;
+      ex r = residual.subs(at).evalf(), scale = GiNaC::abs(elastic.subs(at)).evalf() + 1;
+      bool small = GiNaC::is_a<GiNaC::numeric>(r) && GiNaC::is_a<GiNaC::numeric>(scale) &&
+                   std::abs(GiNaC::ex_to<GiNaC::numeric>(r).to_double()) <=
+                       1e-9 * GiNaC::ex_to<GiNaC::numeric>(scale).to_double();
+      if (!small)
+        throw ModelError(ts.energy.loc, fmt::format("{}: 'energy' is not the potential of 'elastic_torque' "
+                                                    "(d energy / d deflection + elastic_torque = {} at deflection {})",
+                                                    what, print(r), x));
+    }
+    v = v - v.subs(d == 0);
+    return v;
+  }
+  // parse with one extra name bound to a symbol (e.g. `deflection`)
+  ex parse_with(const ExprText& x, unsigned allowed, const std::string& what, const std::string& name, const ex& value) {
+    table_[name] = value;
+    dep_of_[name] = kParam;
+    ex e;
+    try {
+      e = parse(x, allowed, what);
+    } catch (...) {
+      table_.erase(name);
+      dep_of_.erase(name);
+      throw;
+    }
+    table_.erase(name);
+    dep_of_.erase(name);
+    return e;
+  }
+
   // ---- outputs -------------------------------------------------------------------------------
   void build_outputs() {
     using K = Output::Kind;
@@ -570,11 +657,13 @@ class Builder {
         {"mass_centre_position", K::com_position}, {"mass_centre_velocity", K::com_velocity},
         {"mass_centre_acceleration", K::com_acceleration}, {"linear_momentum", K::linear_momentum},
         {"angular_momentum", K::angular_momentum}, {"kinetic_energy", K::kinetic_energy},
-        {"gravity_energy", K::gravity_energy}};
+        {"gravity_energy", K::gravity_energy}, {"elastic_energy", K::elastic_energy}};
     table_["kinetic_energy"] = sys_.kinetic_energy;
     dep_of_["kinetic_energy"] = kU;
     table_["gravity_energy"] = sys_.gravity_energy;
     dep_of_["gravity_energy"] = kQ;
+    table_["elastic_energy"] = sys_.elastic_energy;
+    dep_of_["elastic_energy"] = kQ;
     std::set<std::string> names;
     auto add = [&](Output o, const SourceLoc& loc) {
       if (!names.insert(o.name).second) throw ModelError(loc, fmt::format("duplicate output name '{}'", o.name));
@@ -593,7 +682,7 @@ class Builder {
     for (const auto& o : spec_.outputs) {
       std::string what = fmt::format("output '{}'", o.name);
       // an energy output may carry its quantity's name
-      if (o.name != o.quantity || (o.name != "kinetic_energy" && o.name != "gravity_energy"))
+      if (o.name != o.quantity || (o.name != "kinetic_energy" && o.name != "gravity_energy" && o.name != "elastic_energy"))
         check_identifier(o.name, o.loc, "output");
       if (!o.quantity.empty()) {
         auto k = kinds.find(o.quantity);
@@ -612,7 +701,9 @@ class Builder {
           if (o.body.empty()) throw ModelError(o.loc, fmt::format("{}: 'angular_velocity' needs a 'body'", what));
           base.frame_of = frame_ref(o.body, o.loc, what);
         }
-        if (k->second == K::kinetic_energy || k->second == K::gravity_energy) {
+        base.bodies = selected_bodies(o, what);
+        if (k->second == K::angular_momentum && !o.point.empty()) base.about = resolve_point_or_origin(o.point, o.loc);
+        if (k->second == K::kinetic_energy || k->second == K::gravity_energy || k->second == K::elastic_energy) {
           base.name = o.name;
           add(base, o.loc);
         } else {
@@ -636,6 +727,50 @@ class Builder {
       }
       names_declared_ = sys_.outputs.size();
     }
+  }
+
+  // the bodies an output sums over: `body`, `bodies`, or `subtree` (the body and every body whose
+  // frame descends from its frame); empty for all bodies
+  std::vector<int> selected_bodies(const OutputSpec& o, const std::string& what) {
+    std::vector<std::string> names = o.bodies;
+    if (!o.body.empty() && o.quantity != "angular_velocity") names = {o.body};
+    std::vector<int> out;
+    for (const auto& n : names) {
+      if (!body_index_.count(n)) throw ModelError(o.loc, fmt::format("{}: unknown body '{}'", what, n));
+      if (std::find(out.begin(), out.end(), body_index_[n]) != out.end())
+        throw ModelError(o.loc, fmt::format("{}: body '{}' listed twice", what, n));
+      out.push_back(body_index_[n]);
+    }
+    if (!o.subtree.empty()) {
+      if (!body_index_.count(o.subtree)) throw ModelError(o.loc, fmt::format("{}: unknown body '{}'", what, o.subtree));
+      int root = sys_.bodies[body_index_[o.subtree]].frame;
+      for (size_t b = 0; b < sys_.bodies.size(); ++b) {
+        int f = sys_.bodies[b].frame;
+        while (f >= 0 && f != root) f = sys_.frames[f].parent;
+        if (f == root) out.push_back(static_cast<int>(b));
+      }
+    }
+    return out;
+  }
+
+  // elastic_energy is k stretch^2 / 2 only for a constant stiffness and rest length
+  void check_elastic_energy_defined() {
+    bool used = false;
+    for (const Output& o : sys_.outputs) used = used || o.kind == Output::Kind::elastic_energy || o.expr.has(sys_.elastic_energy);
+    if (!used) return;
+    for (size_t i = 0; i < sys_.springs.size(); ++i) {
+      const Spring& sp = sys_.springs[i];
+      if (!is_static(sp.stiffness) || !is_static(sp.rest_length))
+        throw ModelError(spec_.springs[i].loc, fmt::format("spring '{}': elastic_energy needs a stiffness and rest "
+                                                           "length of parameters only", sp.name));
+    }
+  }
+  bool is_static(const ex& e) const {
+    if (e.has(sys_.t)) return false;
+    for (const auto* v : {&sys_.q, &sys_.u, &sys_.r})
+      for (const auto& x : *v)
+        if (e.has(x)) return false;
+    return true;
   }
 
   void build_output_groups() {
@@ -664,6 +799,7 @@ class Builder {
   int resolve_point_or_origin(const std::string& name, const SourceLoc& loc) {
     if (point_spec_.count(name)) return resolve_point(name, loc);
     if (body_index_.count(name)) return sys_.bodies[body_index_[name]].mass_centre;  // a body: its mass centre
+    if (name == spec_.newtonian) return 0;                                            // its origin
     throw ModelError(loc, fmt::format("unknown point or body '{}'", name));
   }
 
@@ -693,6 +829,11 @@ class Builder {
   std::map<std::string, double> fixed_value_;
   std::set<std::string> visiting_;
   std::vector<std::pair<std::string, ex>> variable_outputs_;
+  struct JointAxis {
+    int parent, child, axis;
+    ex angle;
+  };
+  std::map<std::string, JointAxis> joint_axes_;  // pin and compliant joints
   size_t names_declared_ = 0;
 };
 

@@ -1,6 +1,7 @@
 // Joint types and loads against hand-derived generalised forces (evaluated symbolically, no codegen).
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 #include "kanegen/gen/pipeline.h"
@@ -163,6 +164,154 @@ vector = ["0", "0", "T"]
   auto n = testing::evaluate(g.system, g.equations, 0, {0.2, 0.9}, {0, 0}, {0, 0}, {}, {3.0});
   EXPECT_NEAR(n.F[0], 0.0, 1e-15);
   EXPECT_NEAR(n.F[1], 3.0, 1e-15);
+}
+
+// two links, the second on a pin joint j2 relative to the first; `loads` is appended
+std::string two_links(const std::string& loads) {
+  return R"([[parameter]]
+name = "k"
+value = 40.0
+[[parameter]]
+name = "c"
+value = 0.7
+[[parameter]]
+name = "k3"
+value = 25.0
+[[coordinate]]
+name = "q1"
+[[coordinate]]
+name = "q2"
+[[body]]
+name = "A"
+mass = "1"
+mass_centre = ["0.5", "0", "0"]
+inertia = { zz = "0.1" }
+[[body]]
+name = "B"
+mass = "1.3"
+mass_centre = ["0.4", "0", "0"]
+inertia = { zz = "0.08" }
+[[joint]]
+name = "j1"
+type = "pin"
+parent = "N"
+child = "A"
+coordinate = "q1"
+[[joint]]
+name = "j2"
+type = "pin"
+parent = "A"
+child = "B"
+location = ["1", "0", "0"]
+coordinate = "q2"
+)" + loads;
+}
+
+TEST(Loads, TorsionalSpringIsTheTorquePairWrittenByHand) {
+  auto spring = make(two_links(R"([[torsional_spring]]
+name = "s"
+joint = "j2"
+stiffness = "k"
+damping = "c"
+rest_angle = "0.25"
+)"));
+  auto by_hand = make(two_links(R"([[torque]]
+name = "s"
+body = "B"
+reaction = "A"
+frame = "A"
+vector = ["0", "0", "-k*(q2 - 0.25) - c*u2"]
+)"));
+  std::vector<double> p = {40.0, 0.7, 25.0};
+  for (auto [q1, q2, u1, u2] : {std::array<double, 4>{0.2, 0.9, -1.3, 2.1}, {-1.0, -0.4, 0.5, -0.7}}) {
+    auto a = testing::evaluate(spring.system, spring.equations, 0, {q1, q2}, {u1, u2}, {0, 0}, {}, p);
+    auto b = testing::evaluate(by_hand.system, by_hand.equations, 0, {q1, q2}, {u1, u2}, {0, 0}, {}, p);
+    for (int i = 0; i < 2; ++i) EXPECT_NEAR(a.F[i], b.F[i], 1e-13);
+  }
+  auto n = testing::evaluate(spring.system, spring.equations, 0, {0.2, 0.9}, {0, 0}, {0, 0}, {}, p);
+  EXPECT_NEAR(n.F[1], -40.0 * (0.9 - 0.25), 1e-13);
+}
+
+// the energy E = T + V_gravity + V_elastic of an undamped chain is conserved: dE/dt = dE/dq q' +
+// dE/du u' = 0 with u' = M^-1 F, dE/dq and dE/du by central differences of the output
+void expect_energy_conserved(const GeneratedModel& g, const std::vector<double>& p) {
+  std::vector<double> q = {0.4, -0.7}, u = {1.2, -0.5};
+  auto at = [&](std::vector<double> qq, std::vector<double> uu) {
+    return testing::evaluate(g.system, g.equations, 0, qq, uu, {0, 0}, {}, p);
+  };
+  auto n = at(q, u);
+  double det = n.M[0] * n.M[3] - n.M[1] * n.M[2];
+  double ud[2] = {(n.M[3] * n.F[0] - n.M[1] * n.F[1]) / det, (n.M[0] * n.F[1] - n.M[2] * n.F[0]) / det};
+  double dEdt = 0, scale = 0, h = 1e-6;
+  for (int i = 0; i < 2; ++i) {
+    auto qp = q, qm = q, up = u, um = u;
+    qp[i] += h, qm[i] -= h, up[i] += h, um[i] -= h;
+    double dq = (at(qp, u).y.back() - at(qm, u).y.back()) / (2 * h);
+    double du = (at(q, up).y.back() - at(q, um).y.back()) / (2 * h);
+    dEdt += dq * n.G[i] + du * ud[i];
+    scale += std::abs(dq * n.G[i]) + std::abs(du * ud[i]);
+  }
+  EXPECT_LT(std::abs(dEdt), 1e-7 * scale) << dEdt;
+}
+
+TEST(Loads, TorsionalSpringsEnergyIsConserved) {
+  const std::string energy = R"([[output]]
+name = "energy"
+expr = "kinetic_energy + gravity_energy + elastic_energy"
+)";
+  const std::string linear = R"([[torsional_spring]]
+name = "s"
+joint = "j2"
+stiffness = "k"
+rest_angle = "0.25"
+)";
+  // a cubic spring: its energy integrated by the generator
+  const std::string cubic = R"([[torsional_spring]]
+name = "s"
+joint = "j2"
+elastic_torque = "-k*deflection - k3*deflection^3"
+)";
+  // no closed form: the energy given, and checked
+  const std::string sine = R"x([[torsional_spring]]
+name = "s"
+joint = "j2"
+elastic_torque = "-k*sin(deflection)"
+energy = "k*(1 - cos(deflection))"
+)x";
+  std::string gravity = "gravity = [\"0\", \"-9.81\", \"0\"]\n";
+  std::vector<double> p = {40.0, 0.7, 25.0};
+  for (const auto& s : {linear, cubic, sine}) expect_energy_conserved(make(gravity + two_links(s + energy)), p);
+  // the cubic spring's energy in closed form: k d^2/2 + k3 d^4/4
+  auto g = make(two_links(cubic + "[[output]]\nname = \"elastic_energy\"\nquantity = \"elastic_energy\"\n"));
+  auto n = testing::evaluate(g.system, g.equations, 0, {0.1, 0.6}, {0, 0}, {0, 0}, {}, p);
+  EXPECT_NEAR(n.y[0], 40.0 * 0.36 / 2 + 25.0 * std::pow(0.6, 4) / 4, 1e-13);
+}
+
+TEST(Loads, TorsionalSpringErrors) {
+  auto error_of = [](const std::string& text) -> std::string {
+    try {
+      make(text);
+    } catch (const ModelError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_NE(error_of(two_links("[[torsional_spring]]\nname = \"s\"\njoint = \"j2\"\nelastic_torque = \"-k*sin(deflection)\"\n"))
+                .find("give 'energy' (of deflection)"),
+            std::string::npos);
+  EXPECT_NE(error_of(two_links("[[torsional_spring]]\nname = \"s\"\njoint = \"j2\"\nelastic_torque = \"-k*deflection\"\n"
+                               "energy = \"k*deflection^2\"\n"))
+                .find("'energy' is not the potential of 'elastic_torque'"),
+            std::string::npos);
+  EXPECT_NE(error_of(two_links("[[torsional_spring]]\nname = \"s\"\njoint = \"jx\"\nstiffness = \"k\"\n"))
+                .find("'jx' is not a pin or compliant joint"),
+            std::string::npos);
+  EXPECT_NE(error_of(two_links("[[torsional_spring]]\nname = \"s\"\njoint = \"j2\"\nstiffness = \"k\"\nelastic_torque = \"k\"\n"))
+                .find("give exactly one of 'stiffness' and 'elastic_torque'"),
+            std::string::npos);
+  EXPECT_NE(error_of(two_links("[[torsional_spring]]\nname = \"s\"\njoint = \"j2\"\nstiffness = \"k*q1\"\n"))
+                .find("may not depend on coordinate 'q1'"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -157,11 +157,21 @@ struct SpringSpec {
   SourceLoc loc;
 };
 
+// a torque -k (angle - rest_angle) - c angle' about a pin or compliant joint's axis, on the child
+// and its reaction on the parent; or an elastic torque of any form in `deflection` (angle - rest_angle)
+struct TorsionalSpringSpec {
+  std::string name, joint;
+  ExprText stiffness, elastic_torque, energy, damping, rest_angle;
+  SourceLoc loc;
+};
+
 struct OutputSpec {
   std::string name;
   ExprText expr;         // either an expression ...
   std::string quantity;  // ... or a named quantity
   std::string point, body, frame;
+  std::vector<std::string> bodies;  // the bodies a system quantity sums over: `body`, `bodies`,
+  std::string subtree;              // or `subtree` (a body and all distal to it); none: all bodies
   std::vector<char> components;  // subset of x y z
   SourceLoc loc;
 };
@@ -201,6 +211,7 @@ struct ModelSpec {
   std::vector<ForceSpec> forces;
   std::vector<TorqueSpec> torques;
   std::vector<SpringSpec> springs;
+  std::vector<TorsionalSpringSpec> torsional_springs;
   std::vector<OutputSpec> outputs;
   std::vector<OutputGroupSpec> output_groups;
 };

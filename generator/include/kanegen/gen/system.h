@@ -70,14 +70,22 @@ struct Spring {  // along the line between points a and b; force on a is -(k*(L 
   bool has_rest_length = false;  // without: linear component-wise, F_a = -k*(r_a - r_b) - c*(v_a - v_b)
 };
 
+// a torsional spring, as a torque (in System::torques) and its elastic energy of q and p
+struct TorsionalSpring {
+  std::string name;
+  GiNaC::ex energy;
+};
+
 struct Output {
   std::string name;
   GiNaC::realsymbol sym;  // later outputs may refer to this one by name
   enum class Kind { expr, point_position, point_velocity, point_acceleration, angular_velocity,
                     com_position, com_velocity, com_acceleration, linear_momentum, angular_momentum,
-                    kinetic_energy, gravity_energy } kind = Kind::expr;
+                    kinetic_energy, gravity_energy, elastic_energy } kind = Kind::expr;
   GiNaC::ex expr;       // Kind::expr (may use other outputs and the energy names)
   int point = -1, frame_of = -1, frame = 0, component = 0;
+  std::vector<int> bodies;  // what mass centres, momenta and energies sum over (indices; empty: all)
+  int about = -1;           // angular momentum about this point (-1: the bodies' mass centre)
 };
 
 struct OutputGroup {  // outputs the generated code evaluates together, by index into System::outputs
@@ -104,9 +112,10 @@ struct System {
   std::vector<Force> forces;
   std::vector<Torque> torques;
   std::vector<Spring> springs;
+  std::vector<TorsionalSpring> torsional_springs;
   std::vector<Output> outputs;
   std::vector<OutputGroup> output_groups;
-  GiNaC::realsymbol kinetic_energy{"kinetic_energy"}, gravity_energy{"gravity_energy"};
+  GiNaC::realsymbol kinetic_energy{"kinetic_energy"}, gravity_energy{"gravity_energy"}, elastic_energy{"elastic_energy"};
 };
 
 // validate the whole model and build its symbolic system; throws ModelError
