@@ -2,6 +2,7 @@
 add_library(kanegen_generator
   src/spec.cpp
   src/system.cpp
+  src/expression_syntax.cpp
   src/kane.cpp
   src/codegen.cpp
   src/pipeline.cpp

@@ -20,6 +20,20 @@ std::string SourceLoc::str() const { return fmt::format("{}:{}:{}", file, line, 
 ModelError::ModelError(const SourceLoc& where, const std::string& what)
     : std::runtime_error(where.str() + ": " + what), where_(where), what_only_(what) {}
 
+ModelError::ModelError(const SourceLoc& where, const std::string& what, const std::string& message)
+    : std::runtime_error(message), where_(where), what_only_(what) {}
+
+namespace {
+std::string joined(const std::vector<ModelError>& errors) {
+  std::string all;
+  for (const auto& e : errors) all += (all.empty() ? "" : "\n") + std::string(e.what());
+  return all;
+}
+}  // namespace
+
+ModelErrors::ModelErrors(std::vector<ModelError> errors)
+    : ModelError(errors.at(0).where(), errors.at(0).what_only(), joined(errors)), errors_(std::move(errors)) {}
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -418,6 +432,16 @@ std::vector<char> components(const Fields& f, const std::string& owner) {
   return out;
 }
 
+// run one element's typing; its error is kept so that every element's is reported at once
+template <class Step>
+void collect(std::vector<ModelError>& errors, Step&& step) {
+  try {
+    step();
+  } catch (const ModelError& e) {
+    errors.push_back(e);
+  }
+}
+
 // the keys each quantity takes beside name, quantity and description; any other is an error
 const std::map<std::string, std::set<std::string>>& output_keys() {
   static const std::set<std::string> point = {"point", "frame", "components"};
@@ -499,230 +523,247 @@ ModelSpec build_spec(Merged& m, const std::string& path) {
     s.gravity = Fields(e).vec3("gravity");
   }
 
-  for (const Element& e : m.by_kind["parameter"]) {
-    Fields f(e);
-    f.only({"value", "unit"});
-    if (!f.has("value")) throw ModelError(e.loc, fmt::format("parameter '{}': missing 'value'", e.name));
-    s.parameters.push_back({e.name, f.number("value", 0), f.str("unit"), f.str("description"), e.loc});
-  }
-  for (const Element& e : m.by_kind["constant"]) {
-    Fields f(e);
-    f.only({"value", "unit"});
-    s.constants.push_back({e.name, f.expr("value", true), f.str("description"), e.loc});
-  }
-  for (const Element& e : m.by_kind["coordinate"]) {
-    Fields f(e);
-    f.only({"speed", "qdot", "initial", "initial_speed", "unit"});
-    CoordinateSpec c;
-    c.name = e.name;
-    std::string def = (!e.name.empty() && e.name[0] == 'q') ? "u" + e.name.substr(1) : "u_" + e.name;
-    c.speed = f.str("speed", def);
-    c.qdot = f.expr("qdot");
-    c.initial = f.number("initial", 0);
-    c.initial_speed = f.number("initial_speed", 0);
-    c.unit = f.str("unit");
-    c.description = f.str("description");
-    c.loc = e.loc;
-    s.coordinates.push_back(c);
-  }
+  std::vector<ModelError> errors;
+  for (const Element& e : m.by_kind["parameter"])
+    collect(errors, [&] {
+      Fields f(e);
+      f.only({"value", "unit"});
+      if (!f.has("value")) throw ModelError(e.loc, fmt::format("parameter '{}': missing 'value'", e.name));
+      s.parameters.push_back({e.name, f.number("value", 0), f.str("unit"), f.str("description"), e.loc});
+    });
+  for (const Element& e : m.by_kind["constant"])
+    collect(errors, [&] {
+      Fields f(e);
+      f.only({"value", "unit"});
+      s.constants.push_back({e.name, f.expr("value", true), f.str("description"), e.loc});
+    });
+  for (const Element& e : m.by_kind["coordinate"])
+    collect(errors, [&] {
+      Fields f(e);
+      f.only({"speed", "qdot", "initial", "initial_speed", "unit"});
+      CoordinateSpec c;
+      c.name = e.name;
+      std::string def = (!e.name.empty() && e.name[0] == 'q') ? "u" + e.name.substr(1) : "u_" + e.name;
+      c.speed = f.str("speed", def);
+      c.qdot = f.expr("qdot");
+      c.initial = f.number("initial", 0);
+      c.initial_speed = f.number("initial_speed", 0);
+      c.unit = f.str("unit");
+      c.description = f.str("description");
+      c.loc = e.loc;
+      s.coordinates.push_back(c);
+    });
   for (const auto& [name, node] : m.fixed) {
     double v = node->is_integer() ? static_cast<double>(node->as_integer()->get()) : node->as_floating_point()->get();
     s.fixed.push_back({name, v, loc_of(*node, path)});
   }
-  for (const Element& e : m.by_kind["input"]) {
-    Fields f(e);
-    f.only({"unit"});
-    s.inputs.push_back({e.name, f.str("unit"), f.str("description"), e.loc});
-  }
-  for (const Element& e : m.by_kind["variable"]) {
-    Fields f(e);
-    f.only({"expr", "output", "unit"});
-    s.variables.push_back({e.name, f.expr("expr", true), f.boolean("output"), f.str("unit"), f.str("description"), e.loc});
-  }
-  for (const Element& e : m.by_kind["frame"]) {
-    Fields f(e);
-    f.only({"parent", "rotations"});
-    s.frames.push_back({e.name, f.str("parent", "", true), f.rotations("rotations"), e.loc});
-  }
-  for (const Element& e : m.by_kind["body"]) {
-    Fields f(e);
-    f.only({"mass", "mass_centre", "inertia", "parent", "rotations", "mass_centre_point"});
-    BodySpec b;
-    b.name = e.name;
-    b.loc = e.loc;
-    b.parent = f.str("parent");
-    b.rotations = f.rotations("rotations");
-    b.mass_centre_point = f.str("mass_centre_point");
-    if (f.has("rotations") && b.parent.empty())
-      throw ModelError(f.loc("rotations"), fmt::format("body '{}': 'rotations' needs a 'parent'", e.name));
-    if (b.mass_centre_point.empty() != b.parent.empty())
-      throw ModelError(e.loc, fmt::format("body '{}': a body without a joint gives both 'parent' and "
-                                          "'mass_centre_point'", e.name));
-    if (!b.mass_centre_point.empty() && f.has("mass_centre"))
-      throw ModelError(f.loc("mass_centre"), fmt::format("body '{}': give 'mass_centre' or 'mass_centre_point', "
-                                                         "not both", e.name));
-    if (!f.has("mass")) throw ModelError(e.loc, fmt::format("body '{}' has no mass", e.name));
-    b.mass = f.expr("mass", true);
-    b.mass_centre = f.vec3("mass_centre");
-    b.description = f.str("description");
-    static const char* keys[6] = {"xx", "yy", "zz", "xy", "yz", "zx"};
-    for (auto& c : b.inertia) c = ExprText{"0", e.loc};
-    if (f.has("inertia")) {
-      const toml::node* in = f.node("inertia");
-      if (!in->is_table())
-        throw ModelError(f.loc("inertia"), fmt::format("body '{}': 'inertia' must be a table {{ xx = ..., ... }}", e.name));
-      Element sub{"body", e.name, Element::of(*in->as_table()), f.loc("inertia")};
-      Fields fi(sub);
-      for (auto&& [k, v] : *in->as_table()) {
-        std::string key(k.str());
-        auto it = std::find_if(std::begin(keys), std::end(keys), [&](const char* x) { return key == x; });
-        if (it == std::end(keys))
-          throw ModelError(loc_of(v, e.loc.file),
-                           fmt::format("body '{}': unknown inertia component '{}' (xx yy zz xy yz zx)", e.name, key));
+  for (const Element& e : m.by_kind["input"])
+    collect(errors, [&] {
+      Fields f(e);
+      f.only({"unit"});
+      s.inputs.push_back({e.name, f.str("unit"), f.str("description"), e.loc});
+    });
+  for (const Element& e : m.by_kind["variable"])
+    collect(errors, [&] {
+      Fields f(e);
+      f.only({"expr", "output", "unit"});
+      s.variables.push_back({e.name, f.expr("expr", true), f.boolean("output"), f.str("unit"), f.str("description"), e.loc});
+    });
+  for (const Element& e : m.by_kind["frame"])
+    collect(errors, [&] {
+      Fields f(e);
+      f.only({"parent", "rotations"});
+      s.frames.push_back({e.name, f.str("parent", "", true), f.rotations("rotations"), e.loc});
+    });
+  for (const Element& e : m.by_kind["body"])
+    collect(errors, [&] {
+      Fields f(e);
+      f.only({"mass", "mass_centre", "inertia", "parent", "rotations", "mass_centre_point"});
+      BodySpec b;
+      b.name = e.name;
+      b.loc = e.loc;
+      b.parent = f.str("parent");
+      b.rotations = f.rotations("rotations");
+      b.mass_centre_point = f.str("mass_centre_point");
+      if (f.has("rotations") && b.parent.empty())
+        throw ModelError(f.loc("rotations"), fmt::format("body '{}': 'rotations' needs a 'parent'", e.name));
+      if (b.mass_centre_point.empty() != b.parent.empty())
+        throw ModelError(e.loc, fmt::format("body '{}': a body without a joint gives both 'parent' and "
+                                            "'mass_centre_point'", e.name));
+      if (!b.mass_centre_point.empty() && f.has("mass_centre"))
+        throw ModelError(f.loc("mass_centre"), fmt::format("body '{}': give 'mass_centre' or 'mass_centre_point', "
+                                                           "not both", e.name));
+      if (!f.has("mass")) throw ModelError(e.loc, fmt::format("body '{}' has no mass", e.name));
+      b.mass = f.expr("mass", true);
+      b.mass_centre = f.vec3("mass_centre");
+      b.description = f.str("description");
+      static const char* keys[6] = {"xx", "yy", "zz", "xy", "yz", "zx"};
+      for (auto& c : b.inertia) c = ExprText{"0", e.loc};
+      if (f.has("inertia")) {
+        const toml::node* in = f.node("inertia");
+        if (!in->is_table())
+          throw ModelError(f.loc("inertia"), fmt::format("body '{}': 'inertia' must be a table {{ xx = ..., ... }}", e.name));
+        Element sub{"body", e.name, Element::of(*in->as_table()), f.loc("inertia")};
+        Fields fi(sub);
+        for (auto&& [k, v] : *in->as_table()) {
+          std::string key(k.str());
+          auto it = std::find_if(std::begin(keys), std::end(keys), [&](const char* x) { return key == x; });
+          if (it == std::end(keys))
+            throw ModelError(loc_of(v, e.loc.file),
+                             fmt::format("body '{}': unknown inertia component '{}' (xx yy zz xy yz zx)", e.name, key));
+        }
+        for (int i = 0; i < 6; ++i)
+          if (fi.has(keys[i])) b.inertia[i] = fi.expr(keys[i]);
       }
-      for (int i = 0; i < 6; ++i)
-        if (fi.has(keys[i])) b.inertia[i] = fi.expr(keys[i]);
-    }
-    s.bodies.push_back(b);
-  }
-  for (const Element& e : m.by_kind["point"]) {
-    Fields f(e);
-    f.only({"body", "from", "frame", "position", "velocity", "acceleration"});
-    PointSpec p;
-    p.name = e.name;
-    p.loc = e.loc;
-    p.body = f.str("body");
-    p.from = f.str("from");
-    p.frame = f.str("frame");
-    if (p.body.empty() == p.frame.empty())
-      throw ModelError(e.loc, fmt::format("point '{}': give 'body' or 'frame' (with optional 'from')", e.name));
-    if (!p.body.empty() && f.has("from"))
-      throw ModelError(f.loc("from"), fmt::format("point '{}': 'from' goes with 'frame', not 'body'", e.name));
-    p.position = f.vec3("position");
-    if (f.has("velocity") != f.has("acceleration"))
-      throw ModelError(e.loc, fmt::format("point '{}': give both 'velocity' and 'acceleration' or neither", e.name));
-    if (f.has("velocity")) {
-      p.velocity = f.vec3("velocity");
-      p.acceleration = f.vec3("acceleration");
-    }
-    s.points.push_back(p);
-  }
-  for (const Element& e : m.by_kind["joint"]) {
-    Fields f(e);
-    f.only({"type", "parent", "child", "location", "axis", "coordinate", "angle", "distance", "coordinates",
-            "sequence", "translation", "translation_axis", "spring", "rotations"});
-    JointSpec j;
-    j.name = e.name;
-    j.loc = e.loc;
-    j.type = joint_type(f, e.name);
-    // keys that belong to other joint types are errors (an override drops them with drop = [...])
-    static const std::map<JointType, std::set<std::string>> own = {
-        {JointType::pin, {"axis", "coordinate", "angle"}},
-        {JointType::slider, {"axis", "coordinate", "distance"}},
-        {JointType::planar, {"axis", "coordinates"}},
-        {JointType::weld, {}},
-        {JointType::compliant, {"axis", "coordinate", "angle", "translation", "translation_axis", "spring"}},
-        {JointType::spherical, {"coordinates", "sequence"}}};
-    for (const char* k : {"axis", "coordinate", "angle", "distance", "coordinates", "sequence", "translation",
-                          "translation_axis", "spring"})
-      if (f.has(k) && !own.at(j.type).count(k))
-        throw ModelError(f.loc(k), fmt::format("joint '{}': '{}' does not apply to a {} joint{}", e.name, k,
-                                               f.str("type"), f.boolean("override") ? " (drop it: drop = [...])" : ""));
-    j.parent = f.str("parent", "", true);
-    j.child = f.str("child", "", true);
-    j.location = location(f);
-    j.axis = f.axis("axis", 'z');
-    j.rotations = f.rotations("rotations");
-    bool needs_motion = j.type == JointType::pin || j.type == JointType::slider || j.type == JointType::compliant;
-    if (needs_motion) {
-      const char* alt = j.type == JointType::slider ? "distance" : "angle";
-      if (f.has("coordinate") && f.has(alt))
-        throw ModelError(f.loc(alt), fmt::format("joint '{}': give 'coordinate' or '{}', not both", e.name, alt));
-      if (f.has("coordinate")) {
-        j.motion = ExprText{f.str("coordinate"), f.loc("coordinate")};
-      } else if (f.has(alt)) {
-        j.motion = f.expr(alt);
-      } else {
-        throw ModelError(e.loc, fmt::format("joint '{}': missing 'coordinate' (or '{}')", e.name, alt));
+      s.bodies.push_back(b);
+    });
+  for (const Element& e : m.by_kind["point"])
+    collect(errors, [&] {
+      Fields f(e);
+      f.only({"body", "from", "frame", "position", "velocity", "acceleration"});
+      PointSpec p;
+      p.name = e.name;
+      p.loc = e.loc;
+      p.body = f.str("body");
+      p.from = f.str("from");
+      p.frame = f.str("frame");
+      if (p.body.empty() == p.frame.empty())
+        throw ModelError(e.loc, fmt::format("point '{}': give 'body' or 'frame' (with optional 'from')", e.name));
+      if (!p.body.empty() && f.has("from"))
+        throw ModelError(f.loc("from"), fmt::format("point '{}': 'from' goes with 'frame', not 'body'", e.name));
+      p.position = f.vec3("position");
+      if (f.has("velocity") != f.has("acceleration"))
+        throw ModelError(e.loc, fmt::format("point '{}': give both 'velocity' and 'acceleration' or neither", e.name));
+      if (f.has("velocity")) {
+        p.velocity = f.vec3("velocity");
+        p.acceleration = f.vec3("acceleration");
       }
-    }
-    if (j.type == JointType::planar || j.type == JointType::spherical) {
-      j.coordinates = f.strings("coordinates");
-      if (j.coordinates.size() != 3)
-        throw ModelError(f.has("coordinates") ? f.loc("coordinates") : e.loc,
-                         fmt::format("joint '{}': a {} joint needs 'coordinates' with 3 names", e.name,
-                                     j.type == JointType::planar ? "planar" : "spherical"));
-    }
-    if (j.type == JointType::spherical) {
-      j.sequence = f.str("sequence", "", true);
-      if (j.sequence.size() != 3 || j.sequence.find_first_not_of("xyz") != std::string::npos)
-        throw ModelError(f.loc("sequence"), fmt::format("joint '{}': 'sequence' must be three axes such as \"zxy\"", e.name));
-    }
-    if (j.type == JointType::compliant) {
-      j.translation = f.strings("translation");
-      if (j.translation.empty() || j.translation.size() > 2)
-        throw ModelError(f.has("translation") ? f.loc("translation") : e.loc,
-                         fmt::format("joint '{}': a compliant joint needs 'translation' with 1 or 2 coordinates", e.name));
-      if (j.translation.size() == 1) j.translation_axis = f.axis("translation_axis", 'x');
-      j.spring = f.exprs("spring");
-      if (j.spring.size() != j.translation.size())
-        throw ModelError(f.has("spring") ? f.loc("spring") : e.loc,
-                         fmt::format("joint '{}': 'spring' needs one force expression per translation coordinate ({})",
-                                     e.name, j.translation.size()));
-    }
-    s.joints.push_back(j);
-  }
-  for (const Element& e : m.by_kind["force"]) {
-    Fields f(e);
-    f.only({"point", "vector", "frame", "reaction"});
-    s.forces.push_back({e.name, f.str("point", "", true), f.str("frame", s.newtonian), f.str("reaction"),
-                        f.vec3("vector", true), e.loc});
-  }
-  for (const Element& e : m.by_kind["torque"]) {
-    Fields f(e);
-    f.only({"body", "vector", "frame", "reaction"});
-    s.torques.push_back({e.name, f.str("body", "", true), f.str("frame", s.newtonian), f.str("reaction"),
-                         f.vec3("vector", true), e.loc});
-  }
-  for (const Element& e : m.by_kind["spring"]) {
-    Fields f(e);
-    f.only({"points", "stiffness", "damping", "rest_length"});
-    SpringSpec sp;
-    sp.name = e.name;
-    sp.loc = e.loc;
-    auto pts = f.strings("points");
-    if (pts.size() != 2) throw ModelError(f.loc("points"), fmt::format("spring '{}': 'points' must name 2 points", e.name));
-    sp.points = {pts[0], pts[1]};
-    sp.stiffness = f.expr("stiffness", true);
-    sp.damping = f.expr("damping", false, "0");
-    sp.rest_length = f.expr("rest_length");
-    s.springs.push_back(sp);
-  }
-  for (const Element& e : m.by_kind["torsional_spring"]) {
-    Fields f(e);
-    f.only({"joint", "stiffness", "elastic_torque", "energy", "damping", "rest_angle"});
-    if (f.has("stiffness") == f.has("elastic_torque"))
-      throw ModelError(e.loc, fmt::format("torsional_spring '{}': give exactly one of 'stiffness' and 'elastic_torque'",
-                                          e.name));
-    if (f.has("energy") && !f.has("elastic_torque"))
-      throw ModelError(f.loc("energy"), fmt::format("torsional_spring '{}': 'energy' goes with 'elastic_torque' (a "
-                                                    "linear spring's energy is k deflection^2 / 2)", e.name));
-    s.torsional_springs.push_back({e.name, f.str("joint", "", true), f.expr("stiffness"), f.expr("elastic_torque"),
-                                   f.expr("energy"), f.expr("damping", false, "0"), f.expr("rest_angle", false, "0"),
-                                   e.loc});
-  }
-  for (const Element& e : m.by_kind["output"]) s.outputs.push_back(output_spec(e, s.newtonian));
-  for (const Element& e : m.by_kind["output_group"]) {
-    Fields f(e);
-    f.only({"outputs"});
-    OutputGroupSpec g;
-    g.name = e.name;
-    g.loc = e.loc;
-    g.outputs = f.strings("outputs");
-    if (g.outputs.empty())
-      throw ModelError(e.loc, fmt::format("output_group '{}': 'outputs' must name at least one output", e.name));
-    s.output_groups.push_back(g);
-  }
+      s.points.push_back(p);
+    });
+  for (const Element& e : m.by_kind["joint"])
+    collect(errors, [&] {
+      Fields f(e);
+      f.only({"type", "parent", "child", "location", "axis", "coordinate", "angle", "distance", "coordinates",
+              "sequence", "translation", "translation_axis", "spring", "rotations"});
+      JointSpec j;
+      j.name = e.name;
+      j.loc = e.loc;
+      j.type = joint_type(f, e.name);
+      // keys that belong to other joint types are errors (an override drops them with drop = [...])
+      static const std::map<JointType, std::set<std::string>> own = {
+          {JointType::pin, {"axis", "coordinate", "angle"}},
+          {JointType::slider, {"axis", "coordinate", "distance"}},
+          {JointType::planar, {"axis", "coordinates"}},
+          {JointType::weld, {}},
+          {JointType::compliant, {"axis", "coordinate", "angle", "translation", "translation_axis", "spring"}},
+          {JointType::spherical, {"coordinates", "sequence"}}};
+      for (const char* k : {"axis", "coordinate", "angle", "distance", "coordinates", "sequence", "translation",
+                            "translation_axis", "spring"})
+        if (f.has(k) && !own.at(j.type).count(k))
+          throw ModelError(f.loc(k), fmt::format("joint '{}': '{}' does not apply to a {} joint{}", e.name, k,
+                                                 f.str("type"), f.boolean("override") ? " (drop it: drop = [...])" : ""));
+      j.parent = f.str("parent", "", true);
+      j.child = f.str("child", "", true);
+      j.location = location(f);
+      j.axis = f.axis("axis", 'z');
+      j.rotations = f.rotations("rotations");
+      bool needs_motion = j.type == JointType::pin || j.type == JointType::slider || j.type == JointType::compliant;
+      if (needs_motion) {
+        const char* alt = j.type == JointType::slider ? "distance" : "angle";
+        if (f.has("coordinate") && f.has(alt))
+          throw ModelError(f.loc(alt), fmt::format("joint '{}': give 'coordinate' or '{}', not both", e.name, alt));
+        if (f.has("coordinate")) {
+          j.motion = ExprText{f.str("coordinate"), f.loc("coordinate")};
+        } else if (f.has(alt)) {
+          j.motion = f.expr(alt);
+        } else {
+          throw ModelError(e.loc, fmt::format("joint '{}': missing 'coordinate' (or '{}')", e.name, alt));
+        }
+      }
+      if (j.type == JointType::planar || j.type == JointType::spherical) {
+        j.coordinates = f.strings("coordinates");
+        if (j.coordinates.size() != 3)
+          throw ModelError(f.has("coordinates") ? f.loc("coordinates") : e.loc,
+                           fmt::format("joint '{}': a {} joint needs 'coordinates' with 3 names", e.name,
+                                       j.type == JointType::planar ? "planar" : "spherical"));
+      }
+      if (j.type == JointType::spherical) {
+        j.sequence = f.str("sequence", "", true);
+        if (j.sequence.size() != 3 || j.sequence.find_first_not_of("xyz") != std::string::npos)
+          throw ModelError(f.loc("sequence"), fmt::format("joint '{}': 'sequence' must be three axes such as \"zxy\"", e.name));
+      }
+      if (j.type == JointType::compliant) {
+        j.translation = f.strings("translation");
+        if (j.translation.empty() || j.translation.size() > 2)
+          throw ModelError(f.has("translation") ? f.loc("translation") : e.loc,
+                           fmt::format("joint '{}': a compliant joint needs 'translation' with 1 or 2 coordinates", e.name));
+        if (j.translation.size() == 1) j.translation_axis = f.axis("translation_axis", 'x');
+        j.spring = f.exprs("spring");
+        if (j.spring.size() != j.translation.size())
+          throw ModelError(f.has("spring") ? f.loc("spring") : e.loc,
+                           fmt::format("joint '{}': 'spring' needs one force expression per translation coordinate ({})",
+                                       e.name, j.translation.size()));
+      }
+      s.joints.push_back(j);
+    });
+  for (const Element& e : m.by_kind["force"])
+    collect(errors, [&] {
+      Fields f(e);
+      f.only({"point", "vector", "frame", "reaction"});
+      s.forces.push_back({e.name, f.str("point", "", true), f.str("frame", s.newtonian), f.str("reaction"),
+                          f.vec3("vector", true), e.loc});
+    });
+  for (const Element& e : m.by_kind["torque"])
+    collect(errors, [&] {
+      Fields f(e);
+      f.only({"body", "vector", "frame", "reaction"});
+      s.torques.push_back({e.name, f.str("body", "", true), f.str("frame", s.newtonian), f.str("reaction"),
+                           f.vec3("vector", true), e.loc});
+    });
+  for (const Element& e : m.by_kind["spring"])
+    collect(errors, [&] {
+      Fields f(e);
+      f.only({"points", "stiffness", "damping", "rest_length"});
+      SpringSpec sp;
+      sp.name = e.name;
+      sp.loc = e.loc;
+      auto pts = f.strings("points");
+      if (pts.size() != 2) throw ModelError(f.loc("points"), fmt::format("spring '{}': 'points' must name 2 points", e.name));
+      sp.points = {pts[0], pts[1]};
+      sp.stiffness = f.expr("stiffness", true);
+      sp.damping = f.expr("damping", false, "0");
+      sp.rest_length = f.expr("rest_length");
+      s.springs.push_back(sp);
+    });
+  for (const Element& e : m.by_kind["torsional_spring"])
+    collect(errors, [&] {
+      Fields f(e);
+      f.only({"joint", "stiffness", "elastic_torque", "energy", "damping", "rest_angle"});
+      if (f.has("stiffness") == f.has("elastic_torque"))
+        throw ModelError(e.loc, fmt::format("torsional_spring '{}': give exactly one of 'stiffness' and 'elastic_torque'",
+                                            e.name));
+      if (f.has("energy") && !f.has("elastic_torque"))
+        throw ModelError(f.loc("energy"), fmt::format("torsional_spring '{}': 'energy' goes with 'elastic_torque' (a "
+                                                      "linear spring's energy is k deflection^2 / 2)", e.name));
+      s.torsional_springs.push_back({e.name, f.str("joint", "", true), f.expr("stiffness"), f.expr("elastic_torque"),
+                                     f.expr("energy"), f.expr("damping", false, "0"), f.expr("rest_angle", false, "0"),
+                                     e.loc});
+    });
+  for (const Element& e : m.by_kind["output"]) collect(errors, [&] { s.outputs.push_back(output_spec(e, s.newtonian)); });
+  for (const Element& e : m.by_kind["output_group"])
+    collect(errors, [&] {
+      Fields f(e);
+      f.only({"outputs"});
+      OutputGroupSpec g;
+      g.name = e.name;
+      g.loc = e.loc;
+      g.outputs = f.strings("outputs");
+      if (g.outputs.empty())
+        throw ModelError(e.loc, fmt::format("output_group '{}': 'outputs' must name at least one output", e.name));
+      s.output_groups.push_back(g);
+    });
+  if (errors.size() == 1) throw errors.front();
+  if (!errors.empty()) throw ModelErrors(errors);
   return s;
 }
 

@@ -1,6 +1,8 @@
 // ModelSpec -> System: resolve every name, parse every expression, check the kinematic tree.
 #include "kanegen/gen/system.h"
 
+#include "expression_syntax.h"
+
 #include <algorithm>
 #include <functional>
 #include <random>
@@ -52,13 +54,46 @@ class Builder {
     build_tree();
     build_loads();
     build_outputs();
-    check_elastic_energy_defined();
+    attempt("elastic_energy", [&] { check_elastic_energy_defined(); });
     build_output_groups();
+    throw_if_errors();
     check_coordinates_used();
     return std::move(sys_);
   }
 
  private:
+  // ---- errors ------------------------------------------------------------------------------
+  // every element is built in attempt(): its error is kept and the build goes on, so that one run
+  // reports every independent error. A name that failed is remembered; a later use of it throws
+  // DependentError, which is not reported again.
+  struct DependentError {};
+  template <class Step>
+  void attempt(const std::string& name, Step&& step) {
+    try {
+      step();
+    } catch (const DependentError&) {
+      failed_.insert(name);
+    } catch (const ModelError& e) {
+      if (std::none_of(errors_.begin(), errors_.end(), [&](const ModelError& x) { return x.what() == std::string(e.what()); }))
+        errors_.push_back(e);
+      failed_.insert(name);
+    } catch (const std::out_of_range&) {
+      // a lookup of something an earlier error left unbuilt
+      if (errors_.empty()) throw;
+      failed_.insert(name);
+    }
+    visiting_.clear();
+  }
+  // a name that is unknown: a ModelError, or DependentError when its declaration failed
+  [[noreturn]] void unknown_name(const std::string& name, const SourceLoc& loc, const std::string& what) {
+    if (failed_.count(name)) throw DependentError{};
+    throw ModelError(loc, what);
+  }
+  void throw_if_errors() {
+    if (errors_.size() == 1) throw errors_.front();
+    if (!errors_.empty()) throw ModelErrors(errors_);
+  }
+
   // ---- names -------------------------------------------------------------------------------
   void check_identifier(const std::string& name, const SourceLoc& loc, const std::string& what) {
     static const std::regex id("[A-Za-z_][A-Za-z0-9_]*");
@@ -91,9 +126,9 @@ class Builder {
     try {
       e = reader(x.text);
     } catch (const GiNaC::parse_error& err) {
-      SourceLoc l = x.loc;
-      l.column += 1 + static_cast<int>(err.column);
-      throw ModelError(l, fmt::format("{}: cannot parse \"{}\": {}", what, x.text, clean(err.what())));
+      if (auto fault = find_syntax_fault(x.text))
+        throw ModelError(at(x, fault->offset), fmt::format("{}: cannot parse \"{}\": {}", what, x.text, fault->what));
+      throw ModelError(x.loc, fmt::format("{}: cannot parse \"{}\": {}", what, x.text, clean(err.what())));
     } catch (const std::exception& err) {
       std::string msg = err.what();
       std::smatch m;
@@ -102,9 +137,12 @@ class Builder {
         std::string name = m[1];
         auto it = dep_of_.find(name);
         if (it != dep_of_.end())
-          throw ModelError(x.loc, fmt::format("{} may not depend on {} '{}'", what, dep_name(it->second), name));
-        throw ModelError(x.loc, fmt::format("{}: unknown symbol '{}' in \"{}\"", what, name, x.text));
+          throw ModelError(at(x, find_name(x.text, name)),
+                           fmt::format("{} may not depend on {} '{}'", what, dep_name(it->second), name));
+        unknown_name(name, at(x, find_name(x.text, name)), fmt::format("{}: unknown symbol '{}' in \"{}\"", what, name, x.text));
       }
+      if (auto fault = find_syntax_fault(x.text))
+        throw ModelError(at(x, fault->offset), fmt::format("{}: cannot parse \"{}\": {}", what, x.text, fault->what));
       throw ModelError(x.loc, fmt::format("{}: cannot parse \"{}\": {}", what, x.text, clean(msg)));
     }
     check_printable(e, x, what);
@@ -147,6 +185,13 @@ class Builder {
         throw ModelError(x.loc, fmt::format("{}: {} is not a real number", what, print(e)));
     }
   }
+  // the place in the file of an offset into a string value (after its opening quote); the
+  // string's own place when the offset is unknown or the value is not a one-line string
+  static SourceLoc at(const ExprText& x, size_t offset) {
+    SourceLoc l = x.loc;
+    if (offset != std::string::npos && x.text.find('\n') == std::string::npos) l.column += 1 + static_cast<int>(offset);
+    return l;
+  }
   static std::string print(const ex& e) {
     std::ostringstream o;
     o << e;
@@ -154,7 +199,7 @@ class Builder {
   }
   static std::string clean(std::string s) {
     static const std::regex prefix("^GiNaC: parse error at line [0-9]+, column [0-9]+: ");
-    static const std::regex suffix(" *\\[GiNaC::.*$");
+    static const std::regex suffix("\\s*\\[GiNaC::[\\s\\S]*$");
     s = std::regex_replace(s, prefix, "");
     s = std::regex_replace(s, suffix, "");
     while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
@@ -179,101 +224,111 @@ class Builder {
   void declare_scalars() {
     table_["t"] = sys_.t;
     dep_of_["t"] = kT;
-    for (const auto& c : spec_.constants) {
-      ex v = parse(c.value, 0, fmt::format("constant '{}'", c.name)).evalf();
-      if (!GiNaC::is_a<GiNaC::numeric>(v))
-        throw ModelError(c.value.loc, fmt::format("constant '{}' must be a number or an expression of numbers and "
-                                                  "earlier constants", c.name));
-      declare_symbol(c.name, c.loc, "constant", Dep(0), v);
-    }
-    for (const auto& p : spec_.parameters) {
-      realsymbol s(p.name);
-      declare_symbol(p.name, p.loc, "parameter", kParam, s);
-      sys_.p.push_back(s);
-      sys_.p_names.push_back(p.name);
-      sys_.p_units.push_back(p.unit);
-      sys_.p_defaults.push_back(p.value);
-    }
+    for (const auto& c : spec_.constants)
+      attempt(c.name, [&] {
+        ex v = parse(c.value, 0, fmt::format("constant '{}'", c.name)).evalf();
+        if (!GiNaC::is_a<GiNaC::numeric>(v))
+          throw ModelError(c.value.loc, fmt::format("constant '{}' must be a number or an expression of numbers and "
+                                                    "earlier constants", c.name));
+        declare_symbol(c.name, c.loc, "constant", Dep(0), v);
+      });
+    for (const auto& p : spec_.parameters)
+      attempt(p.name, [&] {
+        realsymbol s(p.name);
+        declare_symbol(p.name, p.loc, "parameter", kParam, s);
+        sys_.p.push_back(s);
+        sys_.p_names.push_back(p.name);
+        sys_.p_units.push_back(p.unit);
+        sys_.p_defaults.push_back(p.value);
+      });
     std::map<std::string, const FixedCoordinateSpec*> fixed;
-    for (const auto& f : spec_.fixed) {
-      auto c = std::find_if(spec_.coordinates.begin(), spec_.coordinates.end(),
-                            [&](const CoordinateSpec& x) { return x.name == f.name; });
-      if (c == spec_.coordinates.end())
-        throw ModelError(f.loc, fmt::format("fix: there is no coordinate named '{}'", f.name));
-      fixed[f.name] = &f;
-    }
+    for (const auto& f : spec_.fixed)
+      attempt(f.name, [&] {
+        auto c = std::find_if(spec_.coordinates.begin(), spec_.coordinates.end(),
+                              [&](const CoordinateSpec& x) { return x.name == f.name; });
+        if (c == spec_.coordinates.end())
+          throw ModelError(f.loc, fmt::format("fix: there is no coordinate named '{}'", f.name));
+        fixed[f.name] = &f;
+      });
     if (spec_.coordinates.size() == fixed.size())
       throw ModelError(SourceLoc{spec_.file, 1, 1}, "the model has no free [[coordinate]]: nothing can move");
-    for (const auto& c : spec_.coordinates) {
-      if (auto f = fixed.find(c.name); f != fixed.end()) {
-        // a frozen coordinate is a constant, its speed and acceleration are zero
-        declare_symbol(c.name, c.loc, "coordinate", Dep(0), f->second->value);
-        declare_symbol(c.speed, c.loc, "speed", Dep(0), 0);
-        declare_symbol(c.speed + "_dot", c.loc, "acceleration", Dep(0), 0);
-        fixed_value_[c.name] = f->second->value;
-        continue;
-      }
-      realsymbol q(c.name), u(c.speed), ud(c.speed + "_dot");
-      declare_symbol(c.name, c.loc, "coordinate", kQ, q);
-      declare_symbol(c.speed, c.loc, "speed", kU, u);
-      declare_symbol(c.speed + "_dot", c.loc, "acceleration", kUdot, ud);
-      sys_.q.push_back(q);
-      sys_.u.push_back(u);
-      sys_.udot.push_back(ud);
-      sys_.q_names.push_back(c.name);
-      sys_.u_names.push_back(c.speed);
-      sys_.q_initial.push_back(c.initial);
-      sys_.u_initial.push_back(c.initial_speed);
-      q_index_[c.name] = static_cast<int>(sys_.q.size()) - 1;
-    }
-    for (const auto& r : spec_.inputs) {
-      realsymbol s(r.name);
-      declare_symbol(r.name, r.loc, "input", kInput, s);
-      sys_.r.push_back(s);
-      sys_.r_names.push_back(r.name);
-    }
-    for (const auto& c : spec_.coordinates) {
-      if (fixed.count(c.name)) continue;
-      sys_.qdot.push_back(c.qdot.empty() ? ex(sys_.u[q_index_[c.name]])
-                                         : parse(c.qdot, kKinematic, fmt::format("qdot of coordinate '{}'", c.name)));
-      // q' = W(q, t) u + g(q, t): linear in the speeds
-      for (const auto& uk : sys_.u)
-        for (const auto& uj : sys_.u)
-          if (sys_.qdot.back().diff(uk).has(uj))
-            throw ModelError(c.qdot.loc, fmt::format("qdot of coordinate '{}' is not linear in the speeds (it has '{}' "
-                                                     "times '{}')", c.name, uk.get_name(), uj.get_name()));
-    }
+    for (const auto& c : spec_.coordinates) attempt(c.name, [&] { declare_coordinate(c, fixed); });
+    for (const auto& r : spec_.inputs)
+      attempt(r.name, [&] {
+        realsymbol s(r.name);
+        declare_symbol(r.name, r.loc, "input", kInput, s);
+        sys_.r.push_back(s);
+        sys_.r_names.push_back(r.name);
+      });
+    sys_.qdot.assign(sys_.u.begin(), sys_.u.end());
+    for (const auto& c : spec_.coordinates)
+      if (!fixed.count(c.name) && q_index_.count(c.name)) attempt(c.name, [&] { declare_kinematics(c); });
     // every speed must move something: else its row of M is zero
     for (size_t k = 0; k < sys_.u.size(); ++k) {
       bool used = false;
       for (const auto& g : sys_.qdot) used = used || g.has(sys_.u[k]);
-      if (!used)
-        throw ModelError(scalar_loc_[sys_.u_names[k]],
-                         fmt::format("speed '{}' appears in no kinematic equation (qdot): it would move nothing",
-                                     sys_.u_names[k]));
+      if (!used && errors_.empty())
+        attempt(sys_.u_names[k], [&] {
+          throw ModelError(scalar_loc_[sys_.u_names[k]],
+                           fmt::format("speed '{}' appears in no kinematic equation (qdot): it would move nothing",
+                                       sys_.u_names[k]));
+        });
     }
     declare_variables();
-    if (spec_.gravity) {
-      sys_.gravity = parse3(*spec_.gravity, kStatic, "gravity");
-    } else {
-      sys_.gravity = {0, 0, 0};
+    attempt("gravity", [&] { sys_.gravity = spec_.gravity ? parse3(*spec_.gravity, kStatic, "gravity") : Vec3{0, 0, 0}; });
+  }
+
+  void declare_coordinate(const CoordinateSpec& c, const std::map<std::string, const FixedCoordinateSpec*>& fixed) {
+    if (auto f = fixed.find(c.name); f != fixed.end()) {
+      // a frozen coordinate is a constant, its speed and acceleration are zero
+      declare_symbol(c.name, c.loc, "coordinate", Dep(0), f->second->value);
+      declare_symbol(c.speed, c.loc, "speed", Dep(0), 0);
+      declare_symbol(c.speed + "_dot", c.loc, "acceleration", Dep(0), 0);
+      fixed_value_[c.name] = f->second->value;
+      return;
     }
+    realsymbol q(c.name), u(c.speed), ud(c.speed + "_dot");
+    declare_symbol(c.name, c.loc, "coordinate", kQ, q);
+    declare_symbol(c.speed, c.loc, "speed", kU, u);
+    declare_symbol(c.speed + "_dot", c.loc, "acceleration", kUdot, ud);
+    sys_.q.push_back(q);
+    sys_.u.push_back(u);
+    sys_.udot.push_back(ud);
+    sys_.q_names.push_back(c.name);
+    sys_.u_names.push_back(c.speed);
+    sys_.q_initial.push_back(c.initial);
+    sys_.u_initial.push_back(c.initial_speed);
+    q_index_[c.name] = static_cast<int>(sys_.q.size()) - 1;
+  }
+
+  // q' = G: the speed itself, or the expression given, linear in the speeds
+  void declare_kinematics(const CoordinateSpec& c) {
+    int i = q_index_[c.name];
+    if (c.qdot.empty()) return;
+    ex g = parse(c.qdot, kKinematic, fmt::format("qdot of coordinate '{}'", c.name));
+    for (const auto& uk : sys_.u)
+      for (const auto& uj : sys_.u)
+        if (g.diff(uk).has(uj))
+          throw ModelError(c.qdot.loc, fmt::format("qdot of coordinate '{}' is not linear in the speeds (it has '{}' "
+                                                   "times '{}')", c.name, uk.get_name(), uj.get_name()));
+    sys_.qdot[i] = g;
   }
 
   // named expressions: the name stands for its expression everywhere after it
   void declare_variables() {
-    for (const auto& v : spec_.variables) {
-      std::string what = fmt::format("variable '{}'", v.name);
-      ex e = parse(v.expr, kLoad, what);
-      unsigned dep = 0;
-      if (e.has(sys_.t)) dep |= kT;
-      for (const auto& x : sys_.q) dep |= e.has(x) ? kQ : 0;
-      for (const auto& x : sys_.u) dep |= e.has(x) ? kU : 0;
-      for (const auto& x : sys_.r) dep |= e.has(x) ? kInput : 0;
-      for (const auto& x : sys_.p) dep |= e.has(x) ? kParam : 0;
-      declare_symbol(v.name, v.loc, "variable", Dep(dep == 0 ? kParam : dep), e);
-      if (v.output) variable_outputs_.push_back({v.name, e});
-    }
+    for (const auto& v : spec_.variables) attempt(v.name, [&] { declare_variable(v); });
+  }
+  void declare_variable(const VariableSpec& v) {
+    std::string what = fmt::format("variable '{}'", v.name);
+    ex e = parse(v.expr, kLoad, what);
+    unsigned dep = 0;
+    if (e.has(sys_.t)) dep |= kT;
+    for (const auto& x : sys_.q) dep |= e.has(x) ? kQ : 0;
+    for (const auto& x : sys_.u) dep |= e.has(x) ? kU : 0;
+    for (const auto& x : sys_.r) dep |= e.has(x) ? kInput : 0;
+    for (const auto& x : sys_.p) dep |= e.has(x) ? kParam : 0;
+    declare_symbol(v.name, v.loc, "variable", Dep(dep == 0 ? kParam : dep), e);
+    if (v.output) variable_outputs_.push_back({v.name, e});
   }
 
   // ---- frames, bodies, points ----------------------------------------------------------------
@@ -287,40 +342,44 @@ class Builder {
 
   void declare_places() {
     declare_place(spec_.newtonian, SourceLoc{spec_.file, 1, 1}, "newtonian frame");
-    for (size_t i = 0; i < spec_.bodies.size(); ++i) {
-      declare_place(spec_.bodies[i].name, spec_.bodies[i].loc, "body");
-      body_spec_[spec_.bodies[i].name] = static_cast<int>(i);
-    }
-    for (size_t i = 0; i < spec_.frames.size(); ++i) {
-      declare_place(spec_.frames[i].name, spec_.frames[i].loc, "frame");
-      frame_spec_[spec_.frames[i].name] = static_cast<int>(i);
-    }
-    for (size_t i = 0; i < spec_.points.size(); ++i) {
-      const auto& p = spec_.points[i];
-      check_identifier(p.name, p.loc, "point");
-      bool own_centre = body_spec_.count(p.name) && spec_.bodies[body_spec_[p.name]].mass_centre_point == p.name;
-      if (point_spec_.count(p.name) || (place_loc_.count(p.name) && !own_centre))
-        throw ModelError(p.loc, fmt::format("duplicate name '{}' (point)", p.name));
-      point_spec_[p.name] = static_cast<int>(i);
-    }
-    for (size_t i = 0; i < spec_.joints.size(); ++i) {
-      const auto& j = spec_.joints[i];
-      check_identifier(j.name, j.loc, "joint");
-      if (!body_spec_.count(j.child)) {
-        if (j.child == spec_.newtonian)
-          throw ModelError(j.loc, fmt::format("joint '{}': the newtonian frame '{}' cannot be a child", j.name, j.child));
-        throw ModelError(j.loc, fmt::format("joint '{}': child '{}' is not a body", j.name, j.child));
-      }
-      if (!body_spec_.count(j.parent) && j.parent != spec_.newtonian)
-        throw ModelError(j.loc, fmt::format("joint '{}': parent '{}' is neither a body nor the newtonian frame '{}'",
-                                            j.name, j.parent, spec_.newtonian));
-      auto it = joint_of_child_.find(j.child);
-      if (it != joint_of_child_.end())
-        throw ModelError(j.loc, fmt::format("joint '{}' closes a loop: body '{}' already has parent joint '{}' "
-                                            "(closed kinematic loops are not supported)",
-                                            j.name, j.child, spec_.joints[it->second].name));
-      joint_of_child_[j.child] = static_cast<int>(i);
-    }
+    for (size_t i = 0; i < spec_.bodies.size(); ++i)
+      attempt(spec_.bodies[i].name, [&] {
+        declare_place(spec_.bodies[i].name, spec_.bodies[i].loc, "body");
+        body_spec_[spec_.bodies[i].name] = static_cast<int>(i);
+      });
+    for (size_t i = 0; i < spec_.frames.size(); ++i)
+      attempt(spec_.frames[i].name, [&] {
+        declare_place(spec_.frames[i].name, spec_.frames[i].loc, "frame");
+        frame_spec_[spec_.frames[i].name] = static_cast<int>(i);
+      });
+    for (size_t i = 0; i < spec_.points.size(); ++i)
+      attempt(spec_.points[i].name, [&] {
+        const auto& p = spec_.points[i];
+        check_identifier(p.name, p.loc, "point");
+        bool own_centre = body_spec_.count(p.name) && spec_.bodies[body_spec_[p.name]].mass_centre_point == p.name;
+        if (point_spec_.count(p.name) || (place_loc_.count(p.name) && !own_centre))
+          throw ModelError(p.loc, fmt::format("duplicate name '{}' (point)", p.name));
+        point_spec_[p.name] = static_cast<int>(i);
+      });
+    for (size_t i = 0; i < spec_.joints.size(); ++i)
+      attempt(spec_.joints[i].name, [&] {
+        const auto& j = spec_.joints[i];
+        check_identifier(j.name, j.loc, "joint");
+        if (!body_spec_.count(j.child)) {
+          if (j.child == spec_.newtonian)
+            throw ModelError(j.loc, fmt::format("joint '{}': the newtonian frame '{}' cannot be a child", j.name, j.child));
+          unknown_name(j.child, j.loc, fmt::format("joint '{}': child '{}' is not a body", j.name, j.child));
+        }
+        if (!body_spec_.count(j.parent) && j.parent != spec_.newtonian)
+          unknown_name(j.parent, j.loc, fmt::format("joint '{}': parent '{}' is neither a body nor the newtonian frame '{}'",
+                                              j.name, j.parent, spec_.newtonian));
+        auto it = joint_of_child_.find(j.child);
+        if (it != joint_of_child_.end())
+          throw ModelError(j.loc, fmt::format("joint '{}' closes a loop: body '{}' already has parent joint '{}' "
+                                              "(closed kinematic loops are not supported)",
+                                              j.name, j.child, spec_.joints[it->second].name));
+        joint_of_child_[j.child] = static_cast<int>(i);
+      });
     sys_.frames.push_back(Frame{spec_.newtonian, -1, {}, 0});
     sys_.points.push_back(Point{"O", 0, -1, {0, 0, 0}});
     frame_index_[spec_.newtonian] = 0;
@@ -374,13 +433,14 @@ class Builder {
                                     sys_.frames[parent].origin});
         idx = static_cast<int>(sys_.frames.size()) - 1;
       } else {
+        if (j == joint_of_child_.end() && !errors_.empty()) throw DependentError{};  // likely a joint that failed
         if (j == joint_of_child_.end())
           throw ModelError(bs.loc, fmt::format("body '{}' is not connected: no joint has it as child (or give "
                                                "'parent' and 'mass_centre_point')", name));
         idx = build_joint(spec_.joints[j->second]);
       }
     } else {
-      throw ModelError(where, fmt::format("'{}' is not a body or frame", name));
+      unknown_name(name, where, fmt::format("'{}' is not a body or frame", name));
     }
     visiting_.erase(name);
     frame_index_[name] = idx;
@@ -458,7 +518,7 @@ class Builder {
     auto it = point_index_.find(name);
     if (it != point_index_.end()) return it->second;
     auto sp = point_spec_.find(name);
-    if (sp == point_spec_.end()) throw ModelError(where, fmt::format("unknown point '{}'", name));
+    if (sp == point_spec_.end()) unknown_name(name, where, fmt::format("unknown point '{}'", name));
     const PointSpec& ps = spec_.points[sp->second];
     const std::string& frame_name = ps.body.empty() ? ps.frame : ps.body;
     if (!place_loc_.count(frame_name))
@@ -506,64 +566,68 @@ class Builder {
   }
 
   void build_tree() {
-    for (const auto& b : spec_.bodies) resolve_frame(b.name, b.loc);
-    for (const auto& f : spec_.frames) resolve_frame(f.name, f.loc);
-    for (const auto& p : spec_.points) resolve_point(p.name, p.loc);
-    for (const auto& b : spec_.bodies) {
-      std::string what = fmt::format("body '{}'", b.name);
-      Body body;
-      body.name = b.name;
-      body.frame = frame_index_[b.name];
-      body.mass = parse(b.mass, kStatic, what + " mass");
-      if (!b.mass_centre_point.empty()) {
-        if (!point_spec_.count(b.mass_centre_point))
-          throw ModelError(b.loc, fmt::format("{}: 'mass_centre_point' names no [[point]] '{}'", what,
-                                              b.mass_centre_point));
-        body.mass_centre = point_index_.at(b.mass_centre_point);
-        body.jointless = true;
-      } else {
-        Vec3 c = parse3(b.mass_centre, kGeometry, what + " mass centre");
-        body.mass_centre = add_point(b.name + ".mass_centre", body.frame, sys_.frames[body.frame].origin, c);
-      }
-      ex in[6];
-      for (int k = 0; k < 6; ++k) in[k] = parse(b.inertia[k], kStatic, what + " inertia");
-      body.inertia = {{{in[0], in[3], in[5]}, {in[3], in[1], in[4]}, {in[5], in[4], in[2]}}};
-      sys_.bodies.push_back(body);
-      body_index_[b.name] = static_cast<int>(sys_.bodies.size()) - 1;
-    }
+    for (const auto& b : spec_.bodies) attempt(b.name, [&] { resolve_frame(b.name, b.loc); });
+    for (const auto& f : spec_.frames) attempt(f.name, [&] { resolve_frame(f.name, f.loc); });
+    for (const auto& p : spec_.points) attempt(p.name, [&] { resolve_point(p.name, p.loc); });
+    for (const auto& b : spec_.bodies)
+      attempt(b.name, [&] {
+        std::string what = fmt::format("body '{}'", b.name);
+        Body body;
+        body.name = b.name;
+        body.frame = frame_index_[b.name];
+        body.mass = parse(b.mass, kStatic, what + " mass");
+        if (!b.mass_centre_point.empty()) {
+          if (!point_spec_.count(b.mass_centre_point))
+            throw ModelError(b.loc, fmt::format("{}: 'mass_centre_point' names no [[point]] '{}'", what,
+                                                b.mass_centre_point));
+          body.mass_centre = point_index_.at(b.mass_centre_point);
+          body.jointless = true;
+        } else {
+          Vec3 c = parse3(b.mass_centre, kGeometry, what + " mass centre");
+          body.mass_centre = add_point(b.name + ".mass_centre", body.frame, sys_.frames[body.frame].origin, c);
+        }
+        ex in[6];
+        for (int k = 0; k < 6; ++k) in[k] = parse(b.inertia[k], kStatic, what + " inertia");
+        body.inertia = {{{in[0], in[3], in[5]}, {in[3], in[1], in[4]}, {in[5], in[4], in[2]}}};
+        sys_.bodies.push_back(body);
+        body_index_[b.name] = static_cast<int>(sys_.bodies.size()) - 1;
+      });
   }
 
   // ---- loads ---------------------------------------------------------------------------------
   int frame_ref(const std::string& name, const SourceLoc& loc, const std::string& what) {
-    if (!place_loc_.count(name)) throw ModelError(loc, fmt::format("{}: '{}' is not a body or frame", what, name));
+    if (!place_loc_.count(name)) unknown_name(name, loc, fmt::format("{}: '{}' is not a body or frame", what, name));
     return frame_index_.at(name);
   }
 
   void build_loads() {
-    for (const auto& f : spec_.forces) {
-      std::string what = fmt::format("force '{}'", f.name);
-      Force F{f.name, resolve_point_or_origin(f.point, f.loc), frame_ref(f.frame, f.loc, what), -1,
-              parse3(f.vector, kLoad, what)};
-      if (!f.reaction.empty()) F.reaction = resolve_point_or_origin(f.reaction, f.loc);
-      sys_.forces.push_back(F);
-    }
-    for (const auto& t : spec_.torques) {
-      std::string what = fmt::format("torque '{}'", t.name);
-      Torque T{t.name, frame_ref(t.body, t.loc, what), frame_ref(t.frame, t.loc, what), -1,
-               parse3(t.vector, kLoad, what)};
-      if (!t.reaction.empty()) T.reaction = frame_ref(t.reaction, t.loc, what);
-      sys_.torques.push_back(T);
-    }
-    for (const auto& ts : spec_.torsional_springs) build_torsional_spring(ts);
-    for (const auto& s : spec_.springs) {
-      std::string what = fmt::format("spring '{}'", s.name);
-      sys_.springs.push_back(Spring{s.name, resolve_point_or_origin(s.points[0], s.loc),
-                                    resolve_point_or_origin(s.points[1], s.loc),
-                                    parse(s.stiffness, kLoad, what + " stiffness"),
-                                    parse(s.damping, kLoad, what + " damping"),
-                                    s.rest_length.empty() ? ex(0) : parse(s.rest_length, kLoad, what + " rest length"),
-                                    !s.rest_length.empty()});
-    }
+    for (const auto& f : spec_.forces)
+      attempt(f.name, [&] {
+        std::string what = fmt::format("force '{}'", f.name);
+        Force F{f.name, resolve_point_or_origin(f.point, f.loc), frame_ref(f.frame, f.loc, what), -1,
+                parse3(f.vector, kLoad, what)};
+        if (!f.reaction.empty()) F.reaction = resolve_point_or_origin(f.reaction, f.loc);
+        sys_.forces.push_back(F);
+      });
+    for (const auto& t : spec_.torques)
+      attempt(t.name, [&] {
+        std::string what = fmt::format("torque '{}'", t.name);
+        Torque T{t.name, frame_ref(t.body, t.loc, what), frame_ref(t.frame, t.loc, what), -1,
+                 parse3(t.vector, kLoad, what)};
+        if (!t.reaction.empty()) T.reaction = frame_ref(t.reaction, t.loc, what);
+        sys_.torques.push_back(T);
+      });
+    for (const auto& ts : spec_.torsional_springs) attempt(ts.name, [&] { build_torsional_spring(ts); });
+    for (const auto& s : spec_.springs)
+      attempt(s.name, [&] {
+        std::string what = fmt::format("spring '{}'", s.name);
+        sys_.springs.push_back(Spring{s.name, resolve_point_or_origin(s.points[0], s.loc),
+                                      resolve_point_or_origin(s.points[1], s.loc),
+                                      parse(s.stiffness, kLoad, what + " stiffness"),
+                                      parse(s.damping, kLoad, what + " damping"),
+                                      s.rest_length.empty() ? ex(0) : parse(s.rest_length, kLoad, what + " rest length"),
+                                      !s.rest_length.empty()});
+      });
   }
 
   // the torque about a pin or compliant joint's axis, on the child and (reaction) on the parent,
@@ -679,54 +743,55 @@ class Builder {
       sys_.outputs.push_back(o);
     }
     names_declared_ = sys_.outputs.size();
-    for (const auto& o : spec_.outputs) {
-      std::string what = fmt::format("output '{}'", o.name);
-      // an energy output may carry its quantity's name
-      if (o.name != o.quantity || (o.name != "kinetic_energy" && o.name != "gravity_energy" && o.name != "elastic_energy"))
-        check_identifier(o.name, o.loc, "output");
-      if (!o.quantity.empty()) {
-        auto k = kinds.find(o.quantity);
-        if (k == kinds.end())
-          throw ModelError(o.loc, fmt::format("{}: unknown quantity '{}'", what, o.quantity));
-        Output base;
-        base.kind = k->second;
-        base.frame = frame_ref(o.frame, o.loc, what);
-        bool needs_point = k->second == K::point_position || k->second == K::point_velocity ||
-                           k->second == K::point_acceleration;
-        if (needs_point) {
-          if (o.point.empty()) throw ModelError(o.loc, fmt::format("{}: '{}' needs a 'point'", what, o.quantity));
-          base.point = resolve_point_or_origin(o.point, o.loc);
-        }
-        if (k->second == K::angular_velocity) {
-          if (o.body.empty()) throw ModelError(o.loc, fmt::format("{}: 'angular_velocity' needs a 'body'", what));
-          base.frame_of = frame_ref(o.body, o.loc, what);
-        }
-        base.bodies = selected_bodies(o, what);
-        if (k->second == K::angular_momentum && !o.point.empty()) base.about = resolve_point_or_origin(o.point, o.loc);
-        if (k->second == K::kinetic_energy || k->second == K::gravity_energy || k->second == K::elastic_energy) {
-          base.name = o.name;
-          add(base, o.loc);
-        } else {
-          for (char c : o.components) {
-            Output oc = base;
-            oc.name = fmt::format("{}_{}", o.name, c);
-            oc.component = c - 'x';
-            add(oc, o.loc);
+    for (const auto& o : spec_.outputs)
+      attempt(o.name, [&] {
+        std::string what = fmt::format("output '{}'", o.name);
+        // an energy output may carry its quantity's name
+        if (o.name != o.quantity || (o.name != "kinetic_energy" && o.name != "gravity_energy" && o.name != "elastic_energy"))
+          check_identifier(o.name, o.loc, "output");
+        if (!o.quantity.empty()) {
+          auto k = kinds.find(o.quantity);
+          if (k == kinds.end())
+            throw ModelError(o.loc, fmt::format("{}: unknown quantity '{}'", what, o.quantity));
+          Output base;
+          base.kind = k->second;
+          base.frame = frame_ref(o.frame, o.loc, what);
+          bool needs_point = k->second == K::point_position || k->second == K::point_velocity ||
+                             k->second == K::point_acceleration;
+          if (needs_point) {
+            if (o.point.empty()) throw ModelError(o.loc, fmt::format("{}: '{}' needs a 'point'", what, o.quantity));
+            base.point = resolve_point_or_origin(o.point, o.loc);
           }
+          if (k->second == K::angular_velocity) {
+            if (o.body.empty()) throw ModelError(o.loc, fmt::format("{}: 'angular_velocity' needs a 'body'", what));
+            base.frame_of = frame_ref(o.body, o.loc, what);
+          }
+          base.bodies = selected_bodies(o, what);
+          if (k->second == K::angular_momentum && !o.point.empty()) base.about = resolve_point_or_origin(o.point, o.loc);
+          if (k->second == K::kinetic_energy || k->second == K::gravity_energy || k->second == K::elastic_energy) {
+            base.name = o.name;
+            add(base, o.loc);
+          } else {
+            for (char c : o.components) {
+              Output oc = base;
+              oc.name = fmt::format("{}_{}", o.name, c);
+              oc.component = c - 'x';
+              add(oc, o.loc);
+            }
+          }
+        } else {
+          Output e;
+          e.name = o.name;
+          e.expr = parse(o.expr, kAny, what);
+          add(e, o.loc);
         }
-      } else {
-        Output e;
-        e.name = o.name;
-        e.expr = parse(o.expr, kAny, what);
-        add(e, o.loc);
-      }
-      // later outputs may use this one by name
-      for (size_t i = names_declared_; i < sys_.outputs.size(); ++i) {
-        sys_.outputs[i].sym = realsymbol(sys_.outputs[i].name);
-        declare_symbol(sys_.outputs[i].name, o.loc, "output", kOutput, sys_.outputs[i].sym, true);
-      }
-      names_declared_ = sys_.outputs.size();
-    }
+        // later outputs may use this one by name
+        for (size_t i = names_declared_; i < sys_.outputs.size(); ++i) {
+          sys_.outputs[i].sym = realsymbol(sys_.outputs[i].name);
+          declare_symbol(sys_.outputs[i].name, o.loc, "output", kOutput, sys_.outputs[i].sym, true);
+        }
+        names_declared_ = sys_.outputs.size();
+      });
   }
 
   // the bodies an output sums over: `body`, `bodies`, or `subtree` (the body and every body whose
@@ -736,13 +801,13 @@ class Builder {
     if (!o.body.empty() && o.quantity != "angular_velocity") names = {o.body};
     std::vector<int> out;
     for (const auto& n : names) {
-      if (!body_index_.count(n)) throw ModelError(o.loc, fmt::format("{}: unknown body '{}'", what, n));
+      if (!body_index_.count(n)) unknown_name(n, o.loc, fmt::format("{}: unknown body '{}'", what, n));
       if (std::find(out.begin(), out.end(), body_index_[n]) != out.end())
         throw ModelError(o.loc, fmt::format("{}: body '{}' listed twice", what, n));
       out.push_back(body_index_[n]);
     }
     if (!o.subtree.empty()) {
-      if (!body_index_.count(o.subtree)) throw ModelError(o.loc, fmt::format("{}: unknown body '{}'", what, o.subtree));
+      if (!body_index_.count(o.subtree)) unknown_name(o.subtree, o.loc, fmt::format("{}: unknown body '{}'", what, o.subtree));
       int root = sys_.bodies[body_index_[o.subtree]].frame;
       for (size_t b = 0; b < sys_.bodies.size(); ++b) {
         int f = sys_.bodies[b].frame;
@@ -777,30 +842,31 @@ class Builder {
     std::map<std::string, int> index;
     for (size_t i = 0; i < sys_.outputs.size(); ++i) index[sys_.outputs[i].name] = static_cast<int>(i);
     std::set<std::string> groups;
-    for (const auto& g : spec_.output_groups) {
-      check_identifier(g.name, g.loc, "output_group");
-      if (!groups.insert(g.name).second) throw ModelError(g.loc, fmt::format("duplicate output_group '{}'", g.name));
-      OutputGroup og;
-      og.name = g.name;
-      std::set<std::string> seen;
-      for (const auto& n : g.outputs) {
-        auto it = index.find(n);
-        if (it == index.end())
-          throw ModelError(g.loc, fmt::format("output_group '{}': no output '{}' (components are named like 'p_x')",
-                                              g.name, n));
-        if (!seen.insert(n).second)
-          throw ModelError(g.loc, fmt::format("output_group '{}': output '{}' listed twice", g.name, n));
-        og.outputs.push_back(it->second);
-      }
-      sys_.output_groups.push_back(og);
-    }
+    for (const auto& g : spec_.output_groups)
+      attempt(g.name, [&] {
+        check_identifier(g.name, g.loc, "output_group");
+        if (!groups.insert(g.name).second) throw ModelError(g.loc, fmt::format("duplicate output_group '{}'", g.name));
+        OutputGroup og;
+        og.name = g.name;
+        std::set<std::string> seen;
+        for (const auto& n : g.outputs) {
+          auto it = index.find(n);
+          if (it == index.end())
+            throw ModelError(g.loc, fmt::format("output_group '{}': no output '{}' (components are named like 'p_x')",
+                                                g.name, n));
+          if (!seen.insert(n).second)
+            throw ModelError(g.loc, fmt::format("output_group '{}': output '{}' listed twice", g.name, n));
+          og.outputs.push_back(it->second);
+        }
+        sys_.output_groups.push_back(og);
+      });
   }
 
   int resolve_point_or_origin(const std::string& name, const SourceLoc& loc) {
     if (point_spec_.count(name)) return resolve_point(name, loc);
     if (body_index_.count(name)) return sys_.bodies[body_index_[name]].mass_centre;  // a body: its mass centre
     if (name == spec_.newtonian) return 0;                                            // its origin
-    throw ModelError(loc, fmt::format("unknown point or body '{}'", name));
+    unknown_name(name, loc, fmt::format("unknown point or body '{}'", name));
   }
 
   void check_coordinates_used() {
@@ -829,6 +895,8 @@ class Builder {
   std::map<std::string, double> fixed_value_;
   std::set<std::string> visiting_;
   std::vector<std::pair<std::string, ex>> variable_outputs_;
+  std::vector<ModelError> errors_;  // every independent error, in the order found
+  std::set<std::string> failed_;    // names whose element failed
   struct JointAxis {
     int parent, child, axis;
     ex angle;

@@ -1,6 +1,6 @@
 # generator tests: errors, reuse, code emission
 add_executable(kanegen_generator_tests model_errors_test.cpp overlay_test.cpp loads_test.cpp outputs_test.cpp
-  codegen_test.cpp autolev_test.cpp)
+  expression_syntax_test.cpp codegen_test.cpp autolev_test.cpp)
 target_link_libraries(kanegen_generator_tests PRIVATE kanegen::jit GTest::gtest_main)
 target_compile_definitions(kanegen_generator_tests PRIVATE KANEGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(kanegen_generator_tests PROPERTIES ENVIRONMENT "KANEGEN_CACHE_DIR=${CMAKE_BINARY_DIR}/model-cache")

@@ -1,6 +1,7 @@
 // Bad model files: one clear "file:line:col: what" message per error class, before any derivation.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -67,18 +68,57 @@ TEST(ModelErrors, TomlSyntaxError) {
 
 TEST(ModelErrors, UnknownSymbol) {
   EXPECT_EQ(error_of(replace(kGood, "mass = \"m\"", "mass = \"m*k\"")),
-            "bad.toml:17:8: body 'A' mass: unknown symbol 'k' in \"m*k\"");
+            "bad.toml:17:11: body 'A' mass: unknown symbol 'k' in \"m*k\"");
 }
 
 TEST(ModelErrors, ExpressionDoesNotParse) {
-  std::string e = error_of(replace(kGood, "mass = \"m\"", "mass = \"m*(1+\""));
-  EXPECT_EQ(e.rfind("bad.toml:17:", 0), 0u) << e;
-  EXPECT_NE(e.find("cannot parse \"m*(1+\""), std::string::npos) << e;
+  // the column is the fault's: here the end of the text, after the opening quote at column 8
+  EXPECT_EQ(error_of(replace(kGood, "mass = \"m\"", "mass = \"m*(1+\"")),
+            "bad.toml:17:14: body 'A' mass: cannot parse \"m*(1+\": the expression ends where a number, name or '(' "
+            "is expected");
+  EXPECT_EQ(error_of(replace(kGood, "mass = \"m\"", "mass = \"m**2\"")),
+            "bad.toml:17:11: body 'A' mass: cannot parse \"m**2\": unexpected '*' (a power is written '^')");
+  // never the parser library's internals
+  for (const char* bad : {"m*(1+2", "m $ 2", "sin(m,)", "m m", "1.2.3*m", ")m("}) {
+    std::string e = error_of(replace(kGood, "mass = \"m\"", std::string("mass = \"") + bad + "\""));
+    EXPECT_EQ(e.rfind("bad.toml:17:", 0), 0u) << e;
+    EXPECT_EQ(e.find("GiNaC"), std::string::npos) << e;
+    EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+  }
+}
+
+TEST(ModelErrors, EveryIndependentErrorInOneRun) {
+  std::string text = replace(kGood, "mass = \"m\"", "mass = \"m*(2+\"");
+  text = replace(text, "name = \"g\"\nvalue = 9.81", "name = \"g\"\nvalue = 9.81\n\n[[parameter]]\nname = \"sin\"\nvalue = 1");
+  text += "\n[[output]]\nname = \"o1\"\nexpr = \"q1 * zz\"\n\n[[output]]\nname = \"o2\"\nquantity = \"position\"\npoint = \"P9\"\n";
+  try {
+    generate_model_from_spec(load_model_spec_from_string(text, "bad.toml"), "bad.toml");
+    FAIL() << "no error";
+  } catch (const ModelErrors& e) {
+    ASSERT_EQ(e.errors().size(), 4u) << e.what();
+    EXPECT_NE(e.errors()[0].what_only().find("'sin': the name is reserved"), std::string::npos) << e.what();
+    EXPECT_NE(e.errors()[1].what_only().find("body 'A' mass: cannot parse"), std::string::npos) << e.what();
+    EXPECT_EQ(std::string(e.errors()[2].what()), "bad.toml:33:14: output 'o1': unknown symbol 'zz' in \"q1 * zz\"");
+    EXPECT_NE(e.errors()[3].what_only().find("unknown point or body 'P9'"), std::string::npos) << e.what();
+    // what() is every error, one line each
+    const std::string all = e.what();
+    EXPECT_EQ(std::count(all.begin(), all.end(), '\n'), 3) << all;
+  }
+}
+
+TEST(ModelErrors, UsesOfAFailedNameAreNotReportedAgain) {
+  // the bad parameter 'k' is reported once, not again at each use
+  std::string text = replace(kGood, "name = \"g\"\nvalue = 9.81", "name = \"g\"\nvalue = 9.81\n\n[[variable]]\nname = \"k\"\nexpr = \"m*\"");
+  text = replace(text, "mass = \"m\"", "mass = \"m*k\"");
+  text += "\n[[output]]\nname = \"o1\"\nexpr = \"k*q1\"\n";
+  std::string e = error_of(text);
+  EXPECT_NE(e.find("variable 'k': cannot parse"), std::string::npos) << e;
+  EXPECT_EQ(e.find('\n'), std::string::npos) << e;
 }
 
 TEST(ModelErrors, DependencyNotAllowedInContext) {
   EXPECT_EQ(error_of(replace(kGood, "mass = \"m\"", "mass = \"m*q1\"")),
-            "bad.toml:17:8: body 'A' mass may not depend on coordinate 'q1'");
+            "bad.toml:17:11: body 'A' mass may not depend on coordinate 'q1'");
 }
 
 TEST(ModelErrors, DuplicateName) {

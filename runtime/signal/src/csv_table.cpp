@@ -1,5 +1,6 @@
 #include "kanegen/signal/csv_table.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -102,18 +103,25 @@ CsvTable read_csv_table(const std::string& path) {
 double uniform_sampling_rate_hz(const CsvTable& table) {
   const std::vector<double>& t = table.columns.at(0);
   const std::size_t n = t.size();
-  const double dt = (t[n - 1] - t[0]) / double(n - 1);
-  if (!(dt > 0)) fail(table.source, table.row_line[n - 1], "time does not increase");
-  for (std::size_t i = 1; i < n; ++i) {
+  for (std::size_t i = 1; i < n; ++i)
     if (!(t[i] > t[i - 1])) {
       std::ostringstream msg;
       msg << "time " << t[i] << " does not increase";
       fail(table.source, table.row_line[i], msg.str());
     }
-    if (std::abs(t[i] - (t[0] + double(i) * dt)) > 0.01 * dt) {
+  // the step is the median interval, so that a missing or extra row is found at its own line
+  std::vector<double> steps(n - 1);
+  for (std::size_t i = 1; i < n; ++i) steps[i - 1] = t[i] - t[i - 1];
+  std::nth_element(steps.begin(), steps.begin() + (n - 1) / 2, steps.end());
+  const double dt = steps[(n - 1) / 2];
+  for (std::size_t i = 1; i < n; ++i) {
+    const bool step_off = std::abs(t[i] - t[i - 1] - dt) > 0.01 * dt;
+    const bool drifted = std::abs(t[i] - (t[0] + double(i) * dt)) > 0.01 * dt;
+    if (step_off || drifted) {
       std::ostringstream msg;
-      msg << "time " << t[i] << " s is off the uniform step " << dt
-          << " s of the file; resample to a constant rate first";
+      msg << "time " << t[i] << " s is off the uniform step " << dt << " s of the file";
+      if (step_off) msg << " (" << (t[i] - t[i - 1]) / dt << " steps after the row before: a row missing or extra?)";
+      msg << "; resample to a constant rate first";
       fail(table.source, table.row_line[i], msg.str());
     }
   }

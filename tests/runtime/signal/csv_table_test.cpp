@@ -71,8 +71,13 @@ TEST(CsvTable, TimeMustBeUniform) {
     return std::string("(no error)");
   };
   EXPECT_THAT(rate_error("time,a\n0,1\n0.01,1\n0.025,1\n0.03,1\n"), StartsWith("in.csv:4: time 0.025 s is off the uniform step 0.01 s"));
+  // a missing row is found at its own line, however long the file
+  std::string missing = "time,a\n";
+  for (int i = 0; i < 400; ++i)
+    if (i != 300) missing += std::to_string(i * 0.01) + ",1\n";
+  EXPECT_THAT(rate_error(missing), StartsWith("in.csv:302: time 3.01 s is off the uniform step 0.01 s of the file (2 steps"));
   EXPECT_THAT(rate_error("time,a\n0,1\n0.01,1\n0.01,1\n0.03,1\n"), StartsWith("in.csv:4: time 0.01 does not increase"));
-  EXPECT_THAT(rate_error("time,a\n0,1\n0,1\n"), StartsWith("in.csv:3: time does not increase"));
+  EXPECT_THAT(rate_error("time,a\n0,1\n0,1\n"), StartsWith("in.csv:3: time 0 does not increase"));
   // printed with 6 significant digits, as text output often is: still uniform
   EXPECT_EQ(rate_error("time,a\n0,1\n0.00333333,1\n0.00666667,1\n0.01,1\n"), "(no error)");
 }

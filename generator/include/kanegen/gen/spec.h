@@ -28,9 +28,23 @@ class ModelError : public std::runtime_error {
   const SourceLoc& where() const { return where_; }
   const std::string& what_only() const { return what_only_; }
 
+ protected:
+  ModelError(const SourceLoc& where, const std::string& what, const std::string& message);
+
  private:
   SourceLoc where_;
   std::string what_only_;
+};
+
+// several independent errors of one model: what() is one "file:line:col: what" line each, in the
+// order found; where() and what_only() are the first's
+class ModelErrors : public ModelError {
+ public:
+  explicit ModelErrors(std::vector<ModelError> errors);
+  const std::vector<ModelError>& errors() const { return errors_; }
+
+ private:
+  std::vector<ModelError> errors_;
 };
 
 // an expression as written, with its location
