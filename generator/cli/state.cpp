@@ -36,4 +36,21 @@ void set_by_name(const Model& m, State& s, const std::string& a) {
   }
 }
 
+std::pair<int, signal::LinearSeries> input_series(const Model& m, const std::string& arg) {
+  const auto eq = arg.find('=');
+  if (eq == std::string::npos || eq == 0 || eq + 1 == arg.size())
+    throw std::runtime_error(fmt::format("--input '{}': expected name=FILE.csv or name=FILE.csv:column", arg));
+  const std::string name = arg.substr(0, eq), spec = arg.substr(eq + 1);
+  const int i = m.input_index(name);
+  if (i < 0) throw std::runtime_error(fmt::format("--input '{}': model '{}' has no input '{}'", arg, m.name(), name));
+  // FILE.csv:column, unless what follows the last ':' is part of the path
+  std::string file = spec, column = name;
+  if (auto colon = spec.rfind(':'); colon != std::string::npos && spec.find('/', colon) == std::string::npos) {
+    file = spec.substr(0, colon);
+    column = spec.substr(colon + 1);
+  }
+  const signal::CsvTable table = signal::read_csv_table(file);
+  return {i, signal::LinearSeries::from_column(table, column)};
+}
+
 }  // namespace kanegen::cli

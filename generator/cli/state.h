@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "kanegen/model.h"
+#include "kanegen/signal/linear_series.h"
 
 namespace kanegen::cli {
 
@@ -24,5 +25,10 @@ void set_by_name(const Model& m, State& s, const std::string& assignment);
 // finite, with finite_only)
 std::pair<std::string, double> name_and_number(const std::string& option, const std::string& arg, const std::string& kind,
                                                bool finite_only = false);
+
+// "name=FILE.csv[:column]" given to --input: the model input `name` over time, the file's column
+// (default: the one named like the input) linear between rows; its index and series. Throws with
+// what is wrong, the file's own errors as "file:line: what".
+std::pair<int, signal::LinearSeries> input_series(const Model& m, const std::string& arg);
 
 }  // namespace kanegen::cli

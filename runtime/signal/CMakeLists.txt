@@ -14,5 +14,6 @@ kanegen_runtime_library(signal
   src/butterworth.cpp
   src/cutoff_selection.cpp
   src/csv_table.cpp
+  src/linear_series.cpp
 )
 target_include_directories(kanegen_signal PRIVATE ${KANEGEN_KISSFFT_INCLUDE_DIR})

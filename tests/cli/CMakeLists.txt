@@ -23,3 +23,8 @@ add_test(NAME cli.cache_list_and_clean
 add_test(NAME cli.failed_simulation_keeps_its_samples
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/failure_test.sh $<TARGET_FILE:kanegen> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/failure)
 set_tests_properties(cli.failed_simulation_keeps_its_samples PROPERTIES ENVIRONMENT "KANEGEN_CACHE_DIR=${CMAKE_BINARY_DIR}/model-cache")
+
+# kanegen simulate --input: a time-varying input from a CSV column
+add_test(NAME cli.time_varying_input
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/input_test.sh $<TARGET_FILE:kanegen> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/input)
+set_tests_properties(cli.time_varying_input PROPERTIES ENVIRONMENT "KANEGEN_CACHE_DIR=${CMAKE_BINARY_DIR}/model-cache")

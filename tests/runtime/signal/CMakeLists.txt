@@ -5,6 +5,7 @@ add_executable(kanegen_signal_test
   cutoff_selection_test.cpp
   events_test.cpp
   csv_table_test.cpp
+  linear_series_test.cpp
 )
 target_link_libraries(kanegen_signal_test PRIVATE kanegen::signal GTest::gtest_main GTest::gmock)
 gtest_discover_tests(kanegen_signal_test TEST_PREFIX "signal.")
