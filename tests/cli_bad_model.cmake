@@ -1,5 +1,5 @@
-# kanegen generate on a model with an unknown symbol: exit 1, "file:line:col: ..." on stderr,
-# nothing written
+# kanegen generate on a model with an unknown symbol: exit 1, "file:line:col: ..." on stderr (the
+# column of the symbol), nothing written
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
 file(WRITE ${WORK}/bad.toml "[[parameter]]\nname = \"m\"\nvalue = 1.0\n[[coordinate]]\nname = \"q1\"\n[[body]]\nname = \"A\"\nmass = \"m*k\"\n[[joint]]\nname = \"j\"\ntype = \"pin\"\nparent = \"N\"\nchild = \"A\"\ncoordinate = \"q1\"\n")
@@ -7,7 +7,7 @@ execute_process(COMMAND ${KANEGEN} generate ${WORK}/bad.toml -o ${WORK}/out RESU
 if(NOT rc EQUAL 1)
   message(FATAL_ERROR "exit status ${rc}, expected 1")
 endif()
-if(NOT err MATCHES "^${WORK}/bad.toml:8:8: body 'A' mass: unknown symbol 'k' in \"m\\*k\"\n$")
+if(NOT err MATCHES "^${WORK}/bad.toml:8:11: body 'A' mass: unknown symbol 'k' in \"m\\*k\"\n$")
   message(FATAL_ERROR "unexpected message: ${err}")
 endif()
 if(EXISTS ${WORK}/out)

@@ -8,7 +8,7 @@
 //   r (0):
 //   p (5): m1 m2 l1 l2 g
 //   y (7): bob1_x bob1_y bob2_x bob2_y kinetic_energy gravity_energy energy
-// source hash: 953999bc5f948c34
+// source hash: 5013a70866079560
 
 #include <cmath>
 
@@ -130,13 +130,13 @@ const char* const u_names[] = {"u1", "u2"};
 const char* const* const input_names = nullptr;
 const char* const parameter_names[] = {"m1", "m2", "l1", "l2", "g"};
 const char* const parameter_units[] = {"kg", "kg", "m", "m", "m/s^2"};
-const double parameter_defaults[] = {1, 0.80000000000000004, 1, 0.69999999999999996, 9.8100000000000005};
 const char* const output_names[] = {"bob1_x", "bob1_y", "bob2_x", "bob2_y", "kinetic_energy", "gravity_energy", "energy"};
+const double parameter_defaults[] = {1, 0.80000000000000004, 1, 0.69999999999999996, 9.8100000000000005};
 const double q_initial[] = {0.5, -0.29999999999999999};
 const double u_initial[] = {0, 0};
 
 const kanegen_model_abi model_abi = {
-    KANEGEN_MODEL_ABI_VERSION, "double_pendulum", "models/double_pendulum/double_pendulum.toml", "953999bc5f948c34",
+    KANEGEN_MODEL_ABI_VERSION, "double_pendulum", "models/double_pendulum/double_pendulum.toml", "5013a70866079560",
     2, 2, 0, 5, 7,
     q_names, u_names, input_names, parameter_names, parameter_units, parameter_defaults, output_names,
     q_initial, u_initial, 0,

@@ -8,7 +8,7 @@
 //   r (7): Fx_toe Fy_toe Fx_heel Fy_heel T_hip T_knee T_ankle
 //   p (12): g m_trunk m_thigh m_shank m_foot l_trunk_cm l_trunk l_thigh l_shank h_ankle l_heel l_toe
 //   y (23): toe_x toe_y heel_x heel_y v_toe_x v_toe_y v_heel_x v_heel_y com_x com_y v_com_x v_com_y momentum_x momentum_y grf_x grf_y trunk_angle hip_flexion knee_flexion ankle_plantar_flexion kinetic_energy gravity_energy energy
-// source hash: 8caaf3e5d1ccd069
+// source hash: d73b3af55d7236ab
 
 #include <cmath>
 
@@ -423,13 +423,13 @@ const char* const u_names[] = {"u1", "u2", "u3", "u4", "u5", "u6"};
 const char* const input_names[] = {"Fx_toe", "Fy_toe", "Fx_heel", "Fy_heel", "T_hip", "T_knee", "T_ankle"};
 const char* const parameter_names[] = {"g", "m_trunk", "m_thigh", "m_shank", "m_foot", "l_trunk_cm", "l_trunk", "l_thigh", "l_shank", "h_ankle", "l_heel", "l_toe"};
 const char* const parameter_units[] = {"m/s^2", "kg", "kg", "kg", "kg", "m", "m", "m", "m", "m", "m", "m"};
-const double parameter_defaults[] = {9.8100000000000005, 47.460000000000001, 14, 6.5099999999999998, 2.0299999999999998, 0.29999999999999999, 0.81999999999999995, 0.42999999999999999, 0.42999999999999999, 0.070000000000000007, 0.059999999999999998, 0.20000000000000001};
 const char* const output_names[] = {"toe_x", "toe_y", "heel_x", "heel_y", "v_toe_x", "v_toe_y", "v_heel_x", "v_heel_y", "com_x", "com_y", "v_com_x", "v_com_y", "momentum_x", "momentum_y", "grf_x", "grf_y", "trunk_angle", "hip_flexion", "knee_flexion", "ankle_plantar_flexion", "kinetic_energy", "gravity_energy", "energy"};
+const double parameter_defaults[] = {9.8100000000000005, 47.460000000000001, 14, 6.5099999999999998, 2.0299999999999998, 0.29999999999999999, 0.81999999999999995, 0.42999999999999999, 0.42999999999999999, 0.070000000000000007, 0.059999999999999998, 0.20000000000000001};
 const double q_initial[] = {0, 0, 0, 0, 0, 0};
 const double u_initial[] = {0, 0, 0, 0, 0, 0};
 
 const kanegen_model_abi model_abi = {
-    KANEGEN_MODEL_ABI_VERSION, "hopper", "models/hopper/hopper.toml", "8caaf3e5d1ccd069",
+    KANEGEN_MODEL_ABI_VERSION, "hopper", "models/hopper/hopper.toml", "d73b3af55d7236ab",
     6, 6, 7, 12, 23,
     q_names, u_names, input_names, parameter_names, parameter_units, parameter_defaults, output_names,
     q_initial, u_initial, 0,

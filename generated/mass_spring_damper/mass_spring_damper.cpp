@@ -8,7 +8,7 @@
 //   r (1): F_ext
 //   p (4): m k c g
 //   y (6): block_x acceleration kinetic_energy gravity_energy spring_energy energy
-// source hash: 07cc28a94198ab94
+// source hash: 8d871d0fe55cbd5e
 
 #include <cmath>
 
@@ -80,13 +80,13 @@ const char* const u_names[] = {"v"};
 const char* const input_names[] = {"F_ext"};
 const char* const parameter_names[] = {"m", "k", "c", "g"};
 const char* const parameter_units[] = {"kg", "N/m", "N s/m", "m/s^2"};
-const double parameter_defaults[] = {2, 50, 0.5, 9.8100000000000005};
 const char* const output_names[] = {"block_x", "acceleration", "kinetic_energy", "gravity_energy", "spring_energy", "energy"};
+const double parameter_defaults[] = {2, 50, 0.5, 9.8100000000000005};
 const double q_initial[] = {0.10000000000000001};
 const double u_initial[] = {0};
 
 const kanegen_model_abi model_abi = {
-    KANEGEN_MODEL_ABI_VERSION, "mass_spring_damper", "models/mass_spring_damper/mass_spring_damper.toml", "07cc28a94198ab94",
+    KANEGEN_MODEL_ABI_VERSION, "mass_spring_damper", "models/mass_spring_damper/mass_spring_damper.toml", "8d871d0fe55cbd5e",
     1, 1, 1, 4, 6,
     q_names, u_names, input_names, parameter_names, parameter_units, parameter_defaults, output_names,
     q_initial, u_initial, 1,

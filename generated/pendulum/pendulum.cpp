@@ -8,7 +8,7 @@
 //   r (0):
 //   p (3): m l g
 //   y (5): bob_x bob_y kinetic_energy gravity_energy energy
-// source hash: a71c57a2843dcbc3
+// source hash: 1d26db0f993b5aa5
 
 #include <cmath>
 
@@ -87,13 +87,13 @@ const char* const u_names[] = {"u1"};
 const char* const* const input_names = nullptr;
 const char* const parameter_names[] = {"m", "l", "g"};
 const char* const parameter_units[] = {"kg", "m", "m/s^2"};
-const double parameter_defaults[] = {1, 1, 9.8100000000000005};
 const char* const output_names[] = {"bob_x", "bob_y", "kinetic_energy", "gravity_energy", "energy"};
+const double parameter_defaults[] = {1, 1, 9.8100000000000005};
 const double q_initial[] = {0.5};
 const double u_initial[] = {0};
 
 const kanegen_model_abi model_abi = {
-    KANEGEN_MODEL_ABI_VERSION, "pendulum", "models/pendulum/pendulum.toml", "a71c57a2843dcbc3",
+    KANEGEN_MODEL_ABI_VERSION, "pendulum", "models/pendulum/pendulum.toml", "1d26db0f993b5aa5",
     1, 1, 0, 3, 5,
     q_names, u_names, input_names, parameter_names, parameter_units, parameter_defaults, output_names,
     q_initial, u_initial, 0,

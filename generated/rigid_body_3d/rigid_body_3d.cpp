@@ -8,7 +8,7 @@
 //   r (0):
 //   p (4): m I1 I2 I3
 //   y (8): omega_x omega_y omega_z kinetic_energy energy H_x H_y H_z
-// source hash: 3394f1db77eccd64
+// source hash: 836f16aa917fc37e
 
 #include <cmath>
 
@@ -215,13 +215,13 @@ const char* const u_names[] = {"u1", "u2", "u3"};
 const char* const* const input_names = nullptr;
 const char* const parameter_names[] = {"m", "I1", "I2", "I3"};
 const char* const parameter_units[] = {"kg", "kg m^2", "kg m^2", "kg m^2"};
-const double parameter_defaults[] = {1, 1, 2, 3};
 const char* const output_names[] = {"omega_x", "omega_y", "omega_z", "kinetic_energy", "energy", "H_x", "H_y", "H_z"};
+const double parameter_defaults[] = {1, 1, 2, 3};
 const double q_initial[] = {0.10000000000000001, 0.20000000000000001, 0.29999999999999999};
 const double u_initial[] = {0.10000000000000001, 0.20000000000000001, 2};
 
 const kanegen_model_abi model_abi = {
-    KANEGEN_MODEL_ABI_VERSION, "rigid_body_3d", "models/rigid_body_3d/rigid_body_3d.toml", "3394f1db77eccd64",
+    KANEGEN_MODEL_ABI_VERSION, "rigid_body_3d", "models/rigid_body_3d/rigid_body_3d.toml", "836f16aa917fc37e",
     3, 3, 0, 4, 8,
     q_names, u_names, input_names, parameter_names, parameter_units, parameter_defaults, output_names,
     q_initial, u_initial, 0,

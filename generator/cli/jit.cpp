@@ -137,8 +137,13 @@ std::shared_ptr<ModelLibrary> compile_and_load(const gen::GeneratedCode& code, c
 RunnableModel make_runnable(gen::GeneratedModel generated) {
   RunnableModel r;
   r.generated = std::move(generated);
-  r.library = compile_and_load(r.generated.code, r.generated.system.name);
+  // compiled once for all of the model file's values, which are given here
+  gen::GeneratedCode without_values = r.generated.code;
+  without_values.source = r.generated.code.source_without_values;
+  r.library = compile_and_load(without_values, r.generated.system.name);
   r.model = std::make_unique<Model>(r.library->abi());
+  const gen::System& s = r.generated.system;
+  r.model->set_values(s.p_defaults, s.q_initial, s.u_initial);
   return r;
 }
 

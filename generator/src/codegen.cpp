@@ -724,9 +724,16 @@ class Emitter {
     // metadata
     src << string_array("q_names", s_.q_names) << string_array("u_names", s_.u_names)
         << string_array("input_names", s_.r_names) << string_array("parameter_names", s_.p_names)
-        << string_array("parameter_units", s_.p_units) << double_array("parameter_defaults", s_.p_defaults)
-        << string_array("output_names", y_names) << double_array("q_initial", s_.q_initial)
-        << double_array("u_initial", s_.u_initial) << "\n";
+        << string_array("parameter_units", s_.p_units) << string_array("output_names", y_names);
+    // the model file's values: in the source, or zeros in the source the JIT compiles once for all
+    // values (they are given when the model is loaded)
+    const std::string head = src.str();
+    auto values = [&](bool zeros) {
+      auto v = [&](const std::vector<double>& x) { return zeros ? std::vector<double>(x.size(), 0.0) : x; };
+      return double_array("parameter_defaults", v(s_.p_defaults)) + double_array("q_initial", v(s_.q_initial)) +
+             double_array("u_initial", v(s_.u_initial)) + "\n";
+    };
+    src.str("");
     src << "const kanegen_model_abi model_abi = {\n";
     src << fmt::format("    KANEGEN_MODEL_ABI_VERSION, {}, {}, \"@HASH@\",\n", c_string(name), c_string(opt.source_label));
     src << fmt::format("    {}, {}, {}, {}, {},\n", nq, nu, nr, np, ny);
@@ -741,9 +748,13 @@ class Emitter {
            "  return &model_abi;\n}\n#endif\n";
 
     GeneratedCode out;
-    out.source = src.str();
+    out.source = head + values(false) + src.str();
     out.hash = text_hash(out.source);
     for (size_t pos; (pos = out.source.find("@HASH@")) != std::string::npos;) out.source.replace(pos, 6, out.hash);
+    out.source_without_values = head + "// values given when loaded\n" + values(true) + src.str();
+    const std::string hash_without_values = text_hash(out.source_without_values);
+    for (size_t pos; (pos = out.source_without_values.find("@HASH@")) != std::string::npos;)
+      out.source_without_values.replace(pos, 6, hash_without_values);
     out.header = banner + "#pragma once\n\n#include \"kanegen/model_abi.h\"\n\n" +
                  fmt::format("// the model {}: sizes, names and functions (see kanegen/model_abi.h)\n", name) +
                  fmt::format("extern \"C\" const kanegen_model_abi* kanegen_model_{}(void);\n", name);

@@ -26,6 +26,9 @@ Model::Model(const kanegen_model_abi* abi) : abi_(abi) {
   input_names_ = names(abi->input_names, abi->nr);
   parameter_names_ = names(abi->parameter_names, abi->np);
   output_names_ = names(abi->output_names, abi->ny);
+  p_defaults_ = values(abi->parameter_defaults, abi->np);
+  q_initial_ = values(abi->q_initial, abi->nq);
+  u_initial_ = values(abi->u_initial, abi->nu);
   if (abi->n_output_groups < 0 || (abi->n_output_groups > 0 && !abi->output_groups))
     throw std::invalid_argument(fmt::format("Model: model '{}' has a broken output-group table", name_));
   for (int g = 0; g < abi->n_output_groups; ++g)
@@ -42,9 +45,16 @@ int Model::output_group_index(const std::string& n) const {
   return -1;
 }
 
-std::vector<double> Model::default_parameters() const { return values(abi_->parameter_defaults, abi_->np); }
-std::vector<double> Model::initial_q() const { return values(abi_->q_initial, abi_->nq); }
-std::vector<double> Model::initial_u() const { return values(abi_->u_initial, abi_->nu); }
+void Model::set_values(std::vector<double> default_parameters, std::vector<double> initial_q,
+                       std::vector<double> initial_u) {
+  if (default_parameters.size() != p_defaults_.size() || initial_q.size() != q_initial_.size() ||
+      initial_u.size() != u_initial_.size())
+    throw std::invalid_argument(fmt::format("Model::set_values: model '{}' has {} parameters, {} q and {} u", name_,
+                                            p_defaults_.size(), q_initial_.size(), u_initial_.size()));
+  p_defaults_ = std::move(default_parameters);
+  q_initial_ = std::move(initial_q);
+  u_initial_ = std::move(initial_u);
+}
 
 int Model::find(const std::vector<std::string>& v, const std::string& n) {
   auto it = std::find(v.begin(), v.end(), n);

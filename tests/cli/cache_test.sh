@@ -22,4 +22,18 @@ want=$(printf '%s\n' "$(basename "$used")" fresh-fedcba9876543210.so | sort | tr
 [ "$left" = "$want" ] || { echo "after clean: $left (expected $want)"; exit 1; }
 "$kanegen" cache clean --all > /dev/null
 [ -z "$(ls "$work/cache")" ] || { echo "after clean --all: $(ls "$work/cache")"; exit 1; }
-echo "cache: listed, cleaned by last use, emptied"
+# a parameter's default and the initial state are data: changing them compiles nothing, and the
+# loaded model has the new values (u1' = -(g / l) sin q1 for the point pendulum)
+model=$work/pendulum.toml
+cp "$src/models/pendulum/pendulum.toml" "$model"
+printf '{}\n' > "$work/empty.json"
+"$kanegen" eval "$model" --state "$work/empty.json" > "$work/before.json"
+sed -i 's/^value = 9.81$/value = 4.0/; s/^initial = 0.*$/initial = 0.3/' "$model"
+"$kanegen" eval "$model" --state "$work/state.json" > "$work/after.json"
+[ "$(ls "$work/cache" | grep -c '\.so$')" = 1 ] || { echo "a changed default compiled again: $(ls "$work/cache")"; exit 1; }
+udot=$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["udot"][0])' "$work/after.json")
+python3 -c 'import math,sys; u=float(sys.argv[1]); w=-4.0*math.sin(0.1); assert abs(u-w)<1e-12, (u, w)' "$udot"
+"$kanegen" simulate "$model" --t-end 0.01 --out "$work/sim.csv" > /dev/null
+[ "$(sed -n 2p "$work/sim.csv" | cut -d, -f2)" = 0.3 ] || { echo "initial q1: $(sed -n 2p "$work/sim.csv")"; exit 1; }
+[ "$(ls "$work/cache" | grep -c '\.so$')" = 1 ] || { echo "compiled again: $(ls "$work/cache")"; exit 1; }
+echo "cache: listed, cleaned by last use, emptied; defaults changed without compiling"

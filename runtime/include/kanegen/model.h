@@ -33,9 +33,12 @@ class Model {
   const std::vector<std::string>& parameter_names() const { return parameter_names_; }
   const std::vector<std::string>& output_names() const { return output_names_; }
 
-  std::vector<double> default_parameters() const;  // (np)
-  std::vector<double> initial_q() const;           // (nq)
-  std::vector<double> initial_u() const;           // (nu)
+  const std::vector<double>& default_parameters() const { return p_defaults_; }  // (np)
+  const std::vector<double>& initial_q() const { return q_initial_; }             // (nq)
+  const std::vector<double>& initial_u() const { return u_initial_; }             // (nu)
+  // the model file's values where they differ from those compiled in (a model compiled once for
+  // all values): default_parameters (np), initial_q (nq), initial_u (nu); throws on wrong sizes
+  void set_values(std::vector<double> default_parameters, std::vector<double> initial_q, std::vector<double> initial_u);
 
   // index of a name in its table, or -1
   int q_index(const std::string& n) const { return find(q_names_, n); }
@@ -53,6 +56,7 @@ class Model {
   const kanegen_model_abi* abi_;
   std::string name_;
   std::vector<std::string> q_names_, u_names_, input_names_, parameter_names_, output_names_;
+  std::vector<double> p_defaults_, q_initial_, u_initial_;
 };
 
 // workspace for one thread

@@ -20,6 +20,9 @@ struct EmitOptions {
 struct GeneratedCode {
   std::string header;        // <name>.h
   std::string source;        // <name>.cpp
+  // the same with the parameters' defaults and the initial state as zeros: compiled once for all
+  // of the model file's values, which are given when it is loaded (Model::set_values)
+  std::string source_without_values;
   std::string hash;          // hash of the source text (hex)
   size_t operations = 0;     // arithmetic operations after CSE, all functions
 };
