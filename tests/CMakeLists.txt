@@ -21,3 +21,10 @@ add_test(NAME install.package_used_by_another_project
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR}
     ${CMAKE_BINARY_DIR}/install-test)
 set_tests_properties(install.package_used_by_another_project PROPERTIES TIMEOUT 600)
+
+# kanegen added to another project with add_subdirectory (configured: flags, targets)
+add_test(NAME install.added_with_add_subdirectory
+  COMMAND ${CMAKE_COMMAND} -S ${CMAKE_CURRENT_SOURCE_DIR}/install/subdirectory -B ${CMAKE_BINARY_DIR}/subdirectory-test
+    -DKANEGEN_SOURCE_DIR=${PROJECT_SOURCE_DIR})
+set_tests_properties(install.added_with_add_subdirectory PROPERTIES
+  PASS_REGULAR_EXPRESSION "parent flags kept, no repository models, the user's model defined")
