@@ -6,6 +6,7 @@
 
 #include "kanegen/gen/pipeline.h"
 #include "numeric_eval.h"
+#include "two_links.h"
 
 namespace kanegen::gen {
 namespace {
@@ -124,98 +125,27 @@ vector = ["P", "0", "0"]
 }
 
 TEST(Loads, TorqueWithReactionActsOnTheRelativeAngleOnly) {
-  auto g = make(R"([[parameter]]
-name = "T"
-value = 3.0
-[[coordinate]]
-name = "q1"
-[[coordinate]]
-name = "q2"
-[[body]]
-name = "A"
-mass = "1"
-mass_centre = ["0.5", "0", "0"]
-inertia = { zz = "0.1" }
-[[body]]
-name = "B"
-mass = "1"
-mass_centre = ["0.5", "0", "0"]
-inertia = { zz = "0.1" }
-[[joint]]
-name = "j1"
-type = "pin"
-parent = "N"
-child = "A"
-coordinate = "q1"
-[[joint]]
-name = "j2"
-type = "pin"
-parent = "A"
-child = "B"
-location = ["1", "0", "0"]
-coordinate = "q2"
-[[torque]]
+  auto g = make(testing::two_links(R"([[torque]]
 name = "muscle"
 body = "B"
 reaction = "A"
 frame = "A"
-vector = ["0", "0", "T"]
-)");
-  auto n = testing::evaluate(g.system, g.equations, 0, {0.2, 0.9}, {0, 0}, {0, 0}, {}, {3.0});
+vector = ["0", "0", "3"]
+)"));
+  auto n = testing::evaluate(g.system, g.equations, 0, {0.2, 0.9}, {0, 0}, {0, 0}, {}, {40.0, 0.7, 25.0});
   EXPECT_NEAR(n.F[0], 0.0, 1e-15);
   EXPECT_NEAR(n.F[1], 3.0, 1e-15);
 }
 
-// two links, the second on a pin joint j2 relative to the first; `loads` is appended
-std::string two_links(const std::string& loads) {
-  return R"([[parameter]]
-name = "k"
-value = 40.0
-[[parameter]]
-name = "c"
-value = 0.7
-[[parameter]]
-name = "k3"
-value = 25.0
-[[coordinate]]
-name = "q1"
-[[coordinate]]
-name = "q2"
-[[body]]
-name = "A"
-mass = "1"
-mass_centre = ["0.5", "0", "0"]
-inertia = { zz = "0.1" }
-[[body]]
-name = "B"
-mass = "1.3"
-mass_centre = ["0.4", "0", "0"]
-inertia = { zz = "0.08" }
-[[joint]]
-name = "j1"
-type = "pin"
-parent = "N"
-child = "A"
-coordinate = "q1"
-[[joint]]
-name = "j2"
-type = "pin"
-parent = "A"
-child = "B"
-location = ["1", "0", "0"]
-coordinate = "q2"
-)" + loads;
-}
-
 TEST(Loads, TorsionalSpringIsTheTorquePairWrittenByHand) {
-  auto spring = make(two_links(R"([[torsional_spring]]
+  auto spring = make(testing::two_links(R"([[torsional_spring]]
 name = "s"
 joint = "j2"
 stiffness = "k"
 damping = "c"
 rest_angle = "0.25"
 )"));
-  auto by_hand = make(two_links(R"([[torque]]
+  auto by_hand = make(testing::two_links(R"([[torque]]
 name = "s"
 body = "B"
 reaction = "A"
@@ -280,9 +210,9 @@ energy = "k*(1 - cos(deflection))"
 )x";
   std::string gravity = "gravity = [\"0\", \"-9.81\", \"0\"]\n";
   std::vector<double> p = {40.0, 0.7, 25.0};
-  for (const auto& s : {linear, cubic, sine}) expect_energy_conserved(make(gravity + two_links(s + energy)), p);
+  for (const auto& s : {linear, cubic, sine}) expect_energy_conserved(make(gravity + testing::two_links(s + energy)), p);
   // the cubic spring's energy in closed form: k d^2/2 + k3 d^4/4
-  auto g = make(two_links(cubic + "[[output]]\nname = \"elastic_energy\"\nquantity = \"elastic_energy\"\n"));
+  auto g = make(testing::two_links(cubic + "[[output]]\nname = \"elastic_energy\"\nquantity = \"elastic_energy\"\n"));
   auto n = testing::evaluate(g.system, g.equations, 0, {0.1, 0.6}, {0, 0}, {0, 0}, {}, p);
   EXPECT_NEAR(n.y[0], 40.0 * 0.36 / 2 + 25.0 * std::pow(0.6, 4) / 4, 1e-13);
 }
@@ -296,20 +226,20 @@ TEST(Loads, TorsionalSpringErrors) {
     }
     return "";
   };
-  EXPECT_NE(error_of(two_links("[[torsional_spring]]\nname = \"s\"\njoint = \"j2\"\nelastic_torque = \"-k*sin(deflection)\"\n"))
+  EXPECT_NE(error_of(testing::two_links("[[torsional_spring]]\nname = \"s\"\njoint = \"j2\"\nelastic_torque = \"-k*sin(deflection)\"\n"))
                 .find("give 'energy' (of deflection)"),
             std::string::npos);
-  EXPECT_NE(error_of(two_links("[[torsional_spring]]\nname = \"s\"\njoint = \"j2\"\nelastic_torque = \"-k*deflection\"\n"
+  EXPECT_NE(error_of(testing::two_links("[[torsional_spring]]\nname = \"s\"\njoint = \"j2\"\nelastic_torque = \"-k*deflection\"\n"
                                "energy = \"k*deflection^2\"\n"))
                 .find("'energy' is not the potential of 'elastic_torque'"),
             std::string::npos);
-  EXPECT_NE(error_of(two_links("[[torsional_spring]]\nname = \"s\"\njoint = \"jx\"\nstiffness = \"k\"\n"))
+  EXPECT_NE(error_of(testing::two_links("[[torsional_spring]]\nname = \"s\"\njoint = \"jx\"\nstiffness = \"k\"\n"))
                 .find("'jx' is not a pin or compliant joint"),
             std::string::npos);
-  EXPECT_NE(error_of(two_links("[[torsional_spring]]\nname = \"s\"\njoint = \"j2\"\nstiffness = \"k\"\nelastic_torque = \"k\"\n"))
+  EXPECT_NE(error_of(testing::two_links("[[torsional_spring]]\nname = \"s\"\njoint = \"j2\"\nstiffness = \"k\"\nelastic_torque = \"k\"\n"))
                 .find("give exactly one of 'stiffness' and 'elastic_torque'"),
             std::string::npos);
-  EXPECT_NE(error_of(two_links("[[torsional_spring]]\nname = \"s\"\njoint = \"j2\"\nstiffness = \"k*q1\"\n"))
+  EXPECT_NE(error_of(testing::two_links("[[torsional_spring]]\nname = \"s\"\njoint = \"j2\"\nstiffness = \"k*q1\"\n"))
                 .find("may not depend on coordinate 'q1'"),
             std::string::npos);
 }

@@ -6,46 +6,17 @@
 
 #include "kanegen/gen/pipeline.h"
 #include "numeric_eval.h"
+#include "two_links.h"
 
 namespace kanegen::gen {
 namespace {
 
-// a planar chain in N: A turns by q1 about the origin, B by q2 relative to A at A's tip (1, 0, 0)
-// in A; mass centres at 0.4 along A's x (mA 2, IzzA 0.1) and 0.3 along B's x (mB 1.5, IzzB 0.05)
-const char* kChain = R"(name = "chain"
-gravity = ["0", "-9.81", "0"]
-[[coordinate]]
-name = "q1"
-[[coordinate]]
-name = "q2"
-[[body]]
-name = "A"
-mass = "2"
-mass_centre = ["0.4", "0", "0"]
-inertia = { zz = "0.1" }
-[[body]]
-name = "B"
-mass = "1.5"
-mass_centre = ["0.3", "0", "0"]
-inertia = { zz = "0.05" }
-[[point]]
+// the two-link chain of two_links.h with a point `tip` at A's joint to B and gravity along -y
+const std::string kChain = "gravity = [\"0\", \"-9.81\", \"0\"]\n" + testing::two_links(R"([[point]]
 name = "tip"
 body = "A"
 position = ["1", "0", "0"]
-[[joint]]
-name = "j1"
-type = "pin"
-parent = "N"
-child = "A"
-coordinate = "q1"
-[[joint]]
-name = "j2"
-type = "pin"
-parent = "A"
-child = "B"
-location = "tip"
-coordinate = "q2"
-)";
+)");
 
 GeneratedModel make(const std::string& text) {
   return generate_model_from_spec(load_model_spec_from_string(text, "t.toml"), "t.toml");
@@ -64,19 +35,19 @@ std::string error_of(const std::string& text) {
 struct ChainState {
   double q1 = 0.3, q2 = -0.8, u1 = 1.1, u2 = 0.4;
   double a = q1, b = q1 + q2, wa = u1, wb = u1 + u2;
-  double cax = 0.4 * std::cos(a), cay = 0.4 * std::sin(a);
-  double vax = -0.4 * std::sin(a) * wa, vay = 0.4 * std::cos(a) * wa;
+  double cax = 0.5 * std::cos(a), cay = 0.5 * std::sin(a);
+  double vax = -0.5 * std::sin(a) * wa, vay = 0.5 * std::cos(a) * wa;
   double tx = std::cos(a), ty = std::sin(a), vtx = -std::sin(a) * wa, vty = std::cos(a) * wa;
-  double cbx = tx + 0.3 * std::cos(b), cby = ty + 0.3 * std::sin(b);
-  double vbx = vtx - 0.3 * std::sin(b) * wb, vby = vty + 0.3 * std::cos(b) * wb;
+  double cbx = tx + 0.4 * std::cos(b), cby = ty + 0.4 * std::sin(b);
+  double vbx = vtx - 0.4 * std::sin(b) * wb, vby = vty + 0.4 * std::cos(b) * wb;
 };
 
 std::vector<double> outputs(const GeneratedModel& g, const ChainState& s) {
-  return testing::evaluate(g.system, g.equations, 0, {s.q1, s.q2}, {s.u1, s.u2}, {0, 0}, {}, {}).y;
+  return testing::evaluate(g.system, g.equations, 0, {s.q1, s.q2}, {s.u1, s.u2}, {0, 0}, {}, {40.0, 0.7, 25.0}).y;
 }
 
 TEST(Outputs, MassCentreOfOneBodyAndOfASubtree) {
-  auto g = make(std::string(kChain) + R"(
+  auto g = make(kChain + R"(
 [[output]]
 name = "cb"
 quantity = "mass_centre_position"
@@ -104,16 +75,16 @@ components = ["x", "y"]
   EXPECT_NEAR(y[0], s.cbx, 1e-14);
   EXPECT_NEAR(y[1], s.cby, 1e-14);
   // the subtree of A is the whole chain
-  EXPECT_NEAR(y[2], (2 * s.cax + 1.5 * s.cbx) / 3.5, 1e-14);
-  EXPECT_NEAR(y[3], (2 * s.cay + 1.5 * s.cby) / 3.5, 1e-14);
+  EXPECT_NEAR(y[2], (1.0 * s.cax + 1.3 * s.cbx) / 2.3, 1e-14);
+  EXPECT_NEAR(y[3], (1.0 * s.cay + 1.3 * s.cby) / 2.3, 1e-14);
   EXPECT_NEAR(y[4], s.vbx, 1e-14);
   EXPECT_NEAR(y[5], s.vby, 1e-14);
-  EXPECT_NEAR(y[6], 1.5 * s.vbx, 1e-14);
-  EXPECT_NEAR(y[7], 1.5 * s.vby, 1e-14);
+  EXPECT_NEAR(y[6], 1.3 * s.vbx, 1e-14);
+  EXPECT_NEAR(y[7], 1.3 * s.vby, 1e-14);
 }
 
 TEST(Outputs, AngularMomentumAboutAPointAndOfOneBody) {
-  auto g = make(std::string(kChain) + R"(
+  auto g = make(kChain + R"(
 [[output]]
 name = "h_origin"
 quantity = "angular_momentum"
@@ -139,18 +110,18 @@ body = "B"
   auto y = outputs(g, s);
   ASSERT_EQ(y.size(), 4u);
   auto cross_z = [](double rx, double ry, double vx, double vy) { return rx * vy - ry * vx; };
-  double h_origin = 2 * cross_z(s.cax, s.cay, s.vax, s.vay) + 0.1 * s.wa +
-                    1.5 * cross_z(s.cbx, s.cby, s.vbx, s.vby) + 0.05 * s.wb;
+  double h_origin = 1.0 * cross_z(s.cax, s.cay, s.vax, s.vay) + 0.1 * s.wa +
+                    1.3 * cross_z(s.cbx, s.cby, s.vbx, s.vby) + 0.08 * s.wb;
   EXPECT_NEAR(y[0], h_origin, 1e-13);
   // about the moving tip: m (r_B - r_tip) x v_B (absolute velocity, as SymPy's angular_momentum)
-  EXPECT_NEAR(y[1], 1.5 * cross_z(s.cbx - s.tx, s.cby - s.ty, s.vbx, s.vby) + 0.05 * s.wb, 1e-13);
+  EXPECT_NEAR(y[1], 1.3 * cross_z(s.cbx - s.tx, s.cby - s.ty, s.vbx, s.vby) + 0.08 * s.wb, 1e-13);
   // about its own mass centre: I w
-  EXPECT_NEAR(y[2], 0.05 * s.wb, 1e-13);
-  EXPECT_NEAR(y[3], 0.5 * 1.5 * (s.vbx * s.vbx + s.vby * s.vby) + 0.5 * 0.05 * s.wb * s.wb, 1e-13);
+  EXPECT_NEAR(y[2], 0.08 * s.wb, 1e-13);
+  EXPECT_NEAR(y[3], 0.5 * 1.3 * (s.vbx * s.vbx + s.vby * s.vby) + 0.5 * 0.08 * s.wb * s.wb, 1e-13);
 }
 
 TEST(Outputs, KeysThatDoNotApplyAreErrors) {
-  auto with = [](const std::string& output) { return std::string(kChain) + "\n[[output]]\nname = \"o\"\n" + output; };
+  auto with = [](const std::string& output) { return kChain + "\n[[output]]\nname = \"o\"\n" + output; };
   EXPECT_NE(error_of(with("quantity = \"position\"\npoint = \"tip\"\nbody = \"A\"\n"))
                 .find("output 'o': 'body' does not apply to quantity 'position'"),
             std::string::npos);
