@@ -2,12 +2,17 @@
 // planar n-link chains and the 27-DOF floating compliant chain. Not a test: numbers only.
 //   kanegen_bench [--json FILE] [--chains 3,5,10,...] [--no-floating]
 // The SymPy baseline is added by bench/run, which runs bench/sympy_kane.py on the same chains.
+#include <malloc.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <fstream>
+#include <functional>
 #include <random>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <fmt/format.h>
@@ -31,6 +36,7 @@ struct Case {
   int dof = 0;
   double sim_ms = -1;           // whole simulations (drop jump) only
   long sim_rhs_evaluations = 0, sim_steps = 0, sim_jacobians = 0, sim_newton = 0;
+  long sim_peak_kib = -1, sim_batch2_peak_kib = -1;  // memory added at the peak: one run, two threads
   double derive_emit_s = 0, derive_s = 0, emit_s = 0, compile_s = 0;
   double rhs_ns = 0, mf_ns = 0;
   size_t operations = 0, intermediates = 0;
@@ -106,6 +112,30 @@ Case measure(const std::string& name, const std::string& toml, int repeats, cons
   return c;
 }
 
+// a line "Key:   N kB" of /proc/self/status, in KiB (-1 where unreadable)
+long status_kib(const std::string& key) {
+  std::ifstream in("/proc/self/status");
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind(key + ":", 0) == 0) return std::stol(line.substr(key.size() + 1));
+  return -1;
+}
+
+// the resident memory `run` adds at its peak (KiB): the peak (VmHWM, reset to the current resident
+// size through /proc/self/clear_refs) less the resident size before, the heap's free pages given
+// back first; -1 where Linux does not tell
+long peak_memory_added_kib(const std::function<void()>& run) {
+  malloc_trim(0);  // free heap pages back to the system, so that the run's own show
+  {
+    std::ofstream reset("/proc/self/clear_refs");
+    reset << "5";
+    if (!reset) return -1;
+  }
+  const long before = status_kib("VmRSS");
+  run();
+  const long peak = status_kib("VmHWM");
+  return before < 0 || peak < 0 ? -1 : peak - before;
+}
+
 // one whole drop-jump simulation (touchdown to take-off) of a thesis scenario, best of `repeats`:
 // the scenario simulation, or (reference) the reference driver of tests/reference on the same data
 // and trajectory
@@ -136,6 +166,20 @@ Case measure_simulation(const std::string& name, const kanegen::Model& m, const 
     c.sim_jacobians = jac;
     c.sim_newton = newton;
   }
+  // memory: one run, and two at once on two threads
+  auto one = [&] {
+    if (reference)
+      legacy::simulate_drop_jump(m, setup, legacy::touchdown_state(m, setup.p, legacy::touchdown_of(file, sim, true)),
+                                 legacy::options_of(sim));
+    else
+      simulate::simulate(sim, simulate::initial_state(sim));
+  };
+  c.sim_peak_kib = peak_memory_added_kib(one);
+  c.sim_batch2_peak_kib = peak_memory_added_kib([&] {
+    std::thread a(one), b(one);
+    a.join();
+    b.join();
+  });
   return c;
 }
 
@@ -189,8 +233,9 @@ int main(int argc, char** argv) {
   for (const auto& c : cases) {
     if (c.sim_ms >= 0) {
       fmt::print("{:<24} {:>4}   simulation touchdown to take-off: {:.2f} ms, {} RHS evaluations, {} steps, {} "
-                 "Jacobians, {} Newton iterations\n",
-                 c.name, c.dof, c.sim_ms, c.sim_rhs_evaluations, c.sim_steps, c.sim_jacobians, c.sim_newton);
+                 "Jacobians, {} Newton iterations; memory added at the peak {} KiB, two threads at once {} KiB\n",
+                 c.name, c.dof, c.sim_ms, c.sim_rhs_evaluations, c.sim_steps, c.sim_jacobians, c.sim_newton,
+                 c.sim_peak_kib, c.sim_batch2_peak_kib);
       continue;
     }
     fmt::print("{:<24} {:>4} {:>14.4f} {:>10.4f} {:>10.4f} {:>10.2f} {:>9} {:>9.0f} {:>10.0f}\n", c.name, c.dof,
@@ -201,8 +246,10 @@ int main(int argc, char** argv) {
     for (size_t i = 0; i < cases.size(); ++i) {
       const auto& c = cases[i];
       if (c.sim_ms >= 0) {
-        s += fmt::format("{}\n  {{\"name\": \"{}\", \"dof\": {}, \"sim_ms\": {:.6g}, \"rhs_evaluations\": {}}}", i ? "," : "",
-                         c.name, c.dof, c.sim_ms, c.sim_rhs_evaluations);
+        s += fmt::format("{}\n  {{\"name\": \"{}\", \"dof\": {}, \"sim_ms\": {:.6g}, \"rhs_evaluations\": {}, "
+                         "\"peak_kib\": {}, \"batch2_peak_kib\": {}}}",
+                         i ? "," : "", c.name, c.dof, c.sim_ms, c.sim_rhs_evaluations, c.sim_peak_kib,
+                         c.sim_batch2_peak_kib);
         continue;
       }
       s += fmt::format("{}\n  {{\"name\": \"{}\", \"dof\": {}, \"derive_emit_s\": {:.6g}, \"rhs_ns\": {:.6g}, "
