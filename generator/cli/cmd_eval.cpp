@@ -1,6 +1,7 @@
 // kanegen eval MODEL --state STATE.json: M, F, q', u' and outputs at one state, as JSON
 #include <fstream>
 #include <memory>
+#include <regex>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -65,7 +66,12 @@ void add_eval_command(CLI::App& app) {
     try {
       j = nlohmann::json::parse(f);
     } catch (const nlohmann::json::parse_error& e) {
-      throw std::runtime_error(fmt::format("{}: not valid JSON (byte {}): {}", o->state, e.byte, e.what()));
+      // nlohmann's text is "[json.exception.parse_error.101] parse error at line L, column C: what"
+      static const std::regex located(R"(^\[json\.exception\.[a-z_]+\.[0-9]+\] parse error at line ([0-9]+), column ([0-9]+): (.*)$)");
+      std::cmatch m;
+      if (std::regex_match(e.what(), m, located))
+        throw std::runtime_error(fmt::format("{}:{}:{}: not valid JSON: {}", o->state, m[1].str(), m[2].str(), m[3].str()));
+      throw std::runtime_error(fmt::format("{}: not valid JSON (byte {})", o->state, e.byte));
     }
     if (!j.is_object()) throw std::runtime_error(fmt::format("{}: the state must be a JSON object", o->state));
     static const std::set<std::string> keys = {"t", "q", "u", "inputs", "parameters"};
