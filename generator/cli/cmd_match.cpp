@@ -13,45 +13,10 @@
 #include "match_runner.h"
 #include "kanegen/fit/match_output.h"
 #include "kanegen/fit/objective.h"
-#include "kanegen/fit/score_json.h"
-#ifdef KANEGEN_WITH_MPI
-#include <mpi.h>
-
-#include "kanegen/fit/mpi_runner.h"
 #include "kanegen/fit/pagmo_problem.h"
-#endif
+#include "kanegen/fit/score_json.h"
 
 namespace kanegen::cli {
-namespace {
-
-#ifdef KANEGEN_WITH_MPI
-// under mpirun: rank 0 optimises with the islands on the other ranks, which evolve what it sends.
-// An error on any rank ends the job (the others would wait for it forever).
-void run_mpi(const MatchOptions& o) {
-  MPI_Init(nullptr, nullptr);
-  int rank = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  try {
-    if (rank > 0) {
-      LoadedMatch m = load_match_and_model(o.match, o.sets, o.match_sets);
-      const fit::Problem p = m.objective->problem();
-      fit::register_problem(p.name, std::make_shared<fit::Problem>(p));
-      fit::mpi_worker_loop();
-    } else {
-      auto runner = fit::mpi_runner();
-      optimise_and_write(o, *runner);
-      fit::mpi_stop_workers();
-    }
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "kanegen match (rank %d): %s\n", rank, e.what());
-    MPI_Abort(MPI_COMM_WORLD, 1);
-  }
-  MPI_Finalize();
-}
-#endif
-
-}  // namespace
-
 void add_match_command(CLI::App& app) {
   using Opts = MatchOptions;
   auto o = std::make_shared<Opts>();
@@ -72,7 +37,14 @@ void add_match_command(CLI::App& app) {
       ->take_all();
   cmd->callback([o]() {
 #ifdef KANEGEN_WITH_MPI
-    if (o->mpi) return run_mpi(*o);
+    // the workers build the match's problem as rank 0 does, with the same sets
+    if (o->mpi)
+      return run_on_mpi_ranks([o](fit::IslandRunner& runner) { optimise_and_write(*o, runner); },
+                              [o](std::vector<LoadedMatch>& keep) {
+                                keep.push_back(load_match_and_model(o->match, o->sets, o->match_sets));
+                                const fit::Problem p = keep.back().objective->problem();
+                                fit::register_problem(p.name, std::make_shared<fit::Problem>(p));
+                              });
 #endif
     auto runner = fit::thread_runner();
     optimise_and_write(*o, *runner);

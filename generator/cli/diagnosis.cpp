@@ -70,8 +70,8 @@ bool stale(const std::string& score, const std::string& match, const std::string
 
 // run `match` into `out` unless its score.json is there and not stale (then read back); a stale
 // result is removed with its checkpoint. base_best: the best.toml of the fit this one starts from
-Fit fit(const std::string& match, const std::string& out, long budget, unsigned seed, bool quiet,
-        const std::string& base_best = "") {
+Fit fit(fit::IslandRunner& runner, const std::string& match, const std::string& out, long budget, unsigned seed,
+        bool quiet, const std::string& base_best = "") {
   std::error_code ec;
   if (fs::exists(out + "/score.json") && stale(out + "/score.json", match, base_best)) fs::remove_all(out, ec);
   if (!fs::exists(out + "/score.json")) {
@@ -83,8 +83,7 @@ Fit fit(const std::string& match, const std::string& out, long budget, unsigned 
     o.resume = true;
     o.quiet = true;
     o.silent = quiet;
-    auto runner = fit::thread_runner();
-    optimise_and_write(o, *runner);
+    optimise_and_write(o, runner);
   } else if (!quiet) {
     fmt::print("{}: done before, read back\n", out);
   }
@@ -146,14 +145,14 @@ struct Assessed {
   }
 };
 
-Assessed assess(const Fit& f, const DiagnosisSpec& d, const std::string& dir, bool quiet) {
+Assessed assess(fit::IslandRunner& runner, const Fit& f, const DiagnosisSpec& d, const std::string& dir, bool quiet) {
   Assessed a{f, {}, 0};
   const fit::MatchSpec m = fit::load_match(f.match);
   for (const fit::TrialSpec& t : m.trials) {
     if (t.fitted) continue;
     const std::string hd = dir + "/held_out_" + t.name;
     const std::string file = write_held_out_match(f, m, t, d.trial_specific, hd);
-    const Fit h = fit(file, hd + "/fit", d.held_out_budget, d.seeds.front(), quiet, f.out + "/best.toml");
+    const Fit h = fit(runner, file, hd + "/fit", d.held_out_budget, d.seeds.front(), quiet, f.out + "/best.toml");
     a.held_out[t.name] = h.score;
     a.held_out_simulations += h.simulations;
   }
@@ -395,8 +394,8 @@ namespace {
 // one diagnosis run: the base, then rounds of candidates, into diagnosis.json
 class Diagnosis {
  public:
-  Diagnosis(const DiagnosisSpec& d, const std::string& outdir, bool quiet)
-      : d_(d), out_(fs::absolute(outdir).lexically_normal().string()), quiet_(quiet), library_(load_mechanisms(d)) {
+  Diagnosis(const DiagnosisSpec& d, fit::IslandRunner& runner, const std::string& outdir, bool quiet)
+      : d_(d), runner_(runner), out_(fs::absolute(outdir).lexically_normal().string()), quiet_(quiet), library_(load_mechanisms(d)) {
     fs::create_directories(out_);
     j_["diagnosis"] = fs::absolute(d.file).string();
     j_["rule"] = {{"fit", "control fit - candidate fit > spread + per_parameter x new numbers"},
@@ -437,7 +436,7 @@ class Diagnosis {
   void base() {
     std::vector<Fit> seeds;
     for (unsigned s : d_.seeds) {
-      seeds.push_back(fit(d_.match, fmt::format("{}/base/seed_{}", out_, s), d_.fit_budget, s, quiet_));
+      seeds.push_back(fit(runner_, d_.match, fmt::format("{}/base/seed_{}", out_, s), d_.fit_budget, s, quiet_));
       say(fmt::format("base, seed {}: {:.4f} %", s, seeds.back().score));
     }
     const Fit best = *std::min_element(seeds.begin(), seeds.end(), [](const Fit& a, const Fit& b) { return a.score < b.score; });
@@ -446,7 +445,7 @@ class Diagnosis {
     spread_ = std::max(d_.rule.min_spread, hi - lo);
     const fit::MatchSpec m = fit::load_match(d_.match);
     state_.model = fs::absolute(simulate::scenario_model(simulate::ScenarioFile::load(m.scenario)).file).string();
-    state_.assessed = assess(best, d_, out_ + "/base", quiet_);
+    state_.assessed = assess(runner_, best, d_, out_ + "/base", quiet_);
     for (const Fit& f : seeds) simulations_ += f.simulations;
     simulations_ += state_.assessed.held_out_simulations;  // the best seed's fit is counted above
     say(fmt::format("base: fit {:.4f} %, held out {:.4f} %, seed spread {:.4f}", best.score, state_.assessed.held_out_mean(), spread_));
@@ -466,7 +465,8 @@ class Diagnosis {
   // trials refitted, its simulations counted
   Assessed refit(const std::string& match, const std::string& dir) {
     const std::string from = state_.assessed.fitted.out + "/best.toml";
-    const Assessed a = assess(fit(match, dir + "/fit", d_.fit_budget, d_.seeds.front(), quiet_, from), d_, dir, quiet_);
+    const Assessed a =
+        assess(runner_, fit(runner_, match, dir + "/fit", d_.fit_budget, d_.seeds.front(), quiet_, from), d_, dir, quiet_);
     simulations_ += a.simulations();
     return a;
   }
@@ -538,6 +538,7 @@ class Diagnosis {
   }
 
   const DiagnosisSpec& d_;
+  fit::IslandRunner& runner_;
   const std::string out_;
   const bool quiet_;
   const std::vector<Mechanism> library_;
@@ -550,6 +551,8 @@ class Diagnosis {
 
 }  // namespace
 
-void run_diagnosis(const DiagnosisSpec& d, const std::string& outdir, bool quiet) { Diagnosis(d, outdir, quiet).run(); }
+void run_diagnosis(const DiagnosisSpec& d, const std::string& outdir, bool quiet, fit::IslandRunner& runner) {
+  Diagnosis(d, runner, outdir, quiet).run();
+}
 
 }  // namespace kanegen::cli

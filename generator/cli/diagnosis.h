@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "kanegen/fit/optimiser.h"
+
 namespace kanegen::cli {
 
 inline const std::string kDiagnosisFormat = "kanegen.diagnosis/1";
@@ -50,8 +52,9 @@ DiagnosisSpec load_diagnosis(const std::string& path);
 // the mechanisms of the spec's folders, in name order. Throws simulate::ScenarioError
 std::vector<Mechanism> load_mechanisms(const DiagnosisSpec& d);
 
-// the whole diagnosis into outdir (diagnosis.json, summary.txt and every step's files); a step
-// whose outputs exist is read back, so a killed run resumes where it stopped
-void run_diagnosis(const DiagnosisSpec& d, const std::string& outdir, bool quiet);
+// the whole diagnosis into outdir (diagnosis.json, summary.txt and every step's files), its fits'
+// islands evolved by `runner` (threads, or MPI ranks); a step whose outputs exist is read back,
+// so a killed run resumes where it stopped
+void run_diagnosis(const DiagnosisSpec& d, const std::string& outdir, bool quiet, fit::IslandRunner& runner);
 
 }  // namespace kanegen::cli

@@ -4,10 +4,18 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <list>
+#include <mutex>
 
 #include <fmt/format.h>
 
 #include "kanegen/fit/match_output.h"
+#include "kanegen/fit/pagmo_problem.h"
+#ifdef KANEGEN_WITH_MPI
+#include <mpi.h>
+
+#include "kanegen/fit/mpi_runner.h"
+#endif
 
 namespace kanegen::cli {
 namespace {
@@ -29,6 +37,45 @@ std::string largest_components(const fit::Objective& o, const std::vector<double
 }
 
 }  // namespace
+
+#ifdef KANEGEN_WITH_MPI
+void run_on_mpi_ranks(const std::function<void(fit::IslandRunner&)>& rank0,
+                      const std::function<void(std::vector<LoadedMatch>& keep)>& worker_setup) {
+  MPI_Init(nullptr, nullptr);
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  try {
+    if (rank > 0) {
+      std::vector<LoadedMatch> keep;
+      worker_setup(keep);
+      fit::mpi_worker_loop();
+    } else {
+      auto runner = fit::mpi_runner();
+      rank0(*runner);
+      fit::mpi_stop_workers();
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "kanegen (rank %d): %s\n", rank, e.what());
+    MPI_Abort(MPI_COMM_WORLD, 1);
+  }
+  MPI_Finalize();
+}
+#endif
+
+void resolve_problems_from_match_files() {
+  fit::set_problem_resolver([](const std::string& key) {
+    static const std::string prefix = "kanegen match ";
+    if (key.rfind(prefix, 0) != 0) throw std::runtime_error(fmt::format("no problem registered as '{}'", key));
+    static std::mutex loaded_mutex;
+    static std::list<LoadedMatch> loaded;  // the objectives the problems call
+    LoadedMatch m = load_match_and_model(key.substr(prefix.size()), {}, {});
+    auto p = std::make_shared<fit::Problem>(m.objective->problem());
+    if (p->name != key) throw std::runtime_error(fmt::format("'{}' builds the problem '{}'", key, p->name));
+    std::lock_guard<std::mutex> lock(loaded_mutex);
+    loaded.push_back(std::move(m));
+    return p;
+  });
+}
 
 LoadedMatch load_match_and_model(const std::string& path, const std::vector<std::string>& sets,
                                  const std::vector<std::string>& match_sets) {

@@ -2,6 +2,7 @@
 // folder (kanegen match, score, residuals, diagnose)
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -38,6 +39,20 @@ struct MatchOptions {
 nlohmann::ordered_json residuals_json(const fit::Objective& objective, const std::vector<std::string>& phases,
                                       const std::string& bands, const std::vector<std::string>& state_patterns,
                                       std::size_t top);
+
+// problems not registered are built from their key ("kanegen match <match file>"), the file's
+// match loaded and kept for the process's life: for MPI workers of runs that write their match
+// files as they go (kanegen diagnose --mpi)
+void resolve_problems_from_match_files();
+
+#ifdef KANEGEN_WITH_MPI
+// under mpirun: rank 0 runs `rank0` with a runner that evolves the islands on the other ranks;
+// these first run `worker_setup` (to register or resolve the problems they will be sent; what it
+// loads is kept in `keep` for their life), then evolve what rank 0 sends until it is done. An error
+// on any rank ends the job (the others would wait for it forever).
+void run_on_mpi_ranks(const std::function<void(fit::IslandRunner&)>& rank0,
+                      const std::function<void(std::vector<LoadedMatch>& keep)>& worker_setup);
+#endif
 
 // the optimiser with its progress lines, then the output folder (docs/match-format.md); returns
 // the best score

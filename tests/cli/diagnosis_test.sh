@@ -84,4 +84,21 @@ PY
 if "$kanegen" recording import -o "$work/bad_events" --mot "$work/suite/null/lab/trial_0/trial_0_1000hz.mot" \
   --event touchdown=soon 2> "$work/bad_event.log"; then echo "a bad --event was accepted"; exit 1; fi
 grep -q "\-\-event 'touchdown=soon': 'soon' is not a time in seconds" "$work/bad_event.log" || { cat "$work/bad_event.log"; exit 1; }
+# MPI = threads: the null case diagnosed with its fits' islands on two MPI worker ranks, which
+# build each fit's problem from the match file rank 0 writes, gives the threads' diagnosis
+if command -v mpirun > /dev/null && "$kanegen" diagnose --help | grep -q -- --mpi; then
+  mpi=$work/mpi_null
+  mkdir -p "$mpi"
+  cp -r "$null/diagnosis.toml" "$null/match.toml" "$null/recordings" "$mpi/"
+  OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun -n 3 --oversubscribe \
+    "$kanegen" diagnose "$mpi/diagnosis.toml" -o "$mpi" --mpi --quiet > "$work/mpi.log" 2>&1 || { cat "$work/mpi.log"; exit 1; }
+  python3 - "$null/diagnosis.json" "$mpi/diagnosis.json" "$null" "$mpi" <<'PY'
+import json, sys
+a, b = (open(f).read() for f in sys.argv[1:3])
+a = json.loads(a.replace(sys.argv[3], sys.argv[4]))
+b = json.loads(b)
+assert a == b, "the MPI diagnosis differs from the threads'"
+print("MPI diagnosis: the same as the threads'")
+PY
+fi
 echo "diagnosis: both cases named right, resumed to the same result; residuals read; bad files located; lab files read"

@@ -50,13 +50,30 @@ std::map<std::string, std::shared_ptr<const Problem>>& registry() {
   return r;
 }
 
+// builds a problem not registered from its key (set_problem_resolver)
+std::function<std::shared_ptr<const Problem>(const std::string&)>& resolver() {
+  static std::function<std::shared_ptr<const Problem>(const std::string&)> r;
+  return r;
+}
+
 }  // namespace
 
 std::shared_ptr<const Problem> registered_problem(const std::string& key) {
+  {
+    std::lock_guard<std::mutex> lock(registry_mutex);
+    const auto it = registry().find(key);
+    if (it != registry().end()) return it->second;
+    if (!resolver()) throw std::runtime_error(fmt::format("no problem registered as '{}'", key));
+  }
+  // built outside the lock (it may load and compile a model)
+  std::shared_ptr<const Problem> p = resolver()(key);
+  register_problem(key, p);
+  return p;
+}
+
+void set_problem_resolver(std::function<std::shared_ptr<const Problem>(const std::string& key)> r) {
   std::lock_guard<std::mutex> lock(registry_mutex);
-  const auto it = registry().find(key);
-  if (it == registry().end()) throw std::runtime_error(fmt::format("no problem registered as '{}'", key));
-  return it->second;
+  resolver() = std::move(r);
 }
 
 void register_problem(const std::string& key, std::shared_ptr<const Problem> p) {

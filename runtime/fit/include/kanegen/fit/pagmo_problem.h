@@ -3,6 +3,7 @@
 // resumed run.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <utility>
@@ -16,7 +17,12 @@
 namespace kanegen::fit {
 
 void register_problem(const std::string& key, std::shared_ptr<const Problem> p);
-std::shared_ptr<const Problem> registered_problem(const std::string& key);  // throws when absent
+// the problem registered as `key`; one not registered is asked of the resolver (when set) and
+// registered; throws when there is none
+std::shared_ptr<const Problem> registered_problem(const std::string& key);
+// how a process that did not build a problem itself (an MPI worker of a run whose problems are
+// made as it goes) builds it from its key
+void set_problem_resolver(std::function<std::shared_ptr<const Problem>(const std::string& key)> resolver);
 
 // evolve one serialised island (algorithm, population) by `generations` evolve calls; the MPI
 // workers and the thread runner both call it
