@@ -24,3 +24,5 @@ add_subdirectory(simulate)
 add_subdirectory(data)
 add_subdirectory(fit)
 
+# an output folder as one self-contained HTML page
+add_subdirectory(report)

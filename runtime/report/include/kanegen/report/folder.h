@@ -1,0 +1,19 @@
+// kanegen report: an output folder of kanegen run (summary.json, timeseries.csv), kanegen match
+// (score.json, convergence.csv, a folder per trial) or kanegen diagnose (diagnosis.json) as a
+// report (docs/report.md): a document, then one HTML page.
+#pragma once
+
+#include <string>
+
+#include "kanegen/report/document.h"
+
+namespace kanegen::report {
+
+// the kind of folder from the files it holds: diagnosis.json, else score.json, else
+// timeseries.csv; std::runtime_error "dir: ..." when it holds none of them
+Json folder_document(const std::string& dir);
+
+// folder_document as a page, written atomically to out; returns the page's size (bytes)
+std::size_t write_report(const std::string& dir, const std::string& out);
+
+}  // namespace kanegen::report

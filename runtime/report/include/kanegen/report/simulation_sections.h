@@ -1,0 +1,34 @@
+// kanegen report: the sections of one simulation, as `kanegen run` leaves it (summary.json,
+// timeseries.csv) or as a match leaves each trial (the same, and comparison.csv: each compared
+// channel simulated and recorded).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "kanegen/report/csv_columns.h"
+#include "kanegen/report/document.h"
+
+namespace kanegen::report {
+
+struct SimulationFolder {
+  std::string dir;
+  CsvColumns timeseries;                 // time first
+  Json summary;                          // null without summary.json
+  std::optional<CsvColumns> comparison;  // time first, then <channel>_simulated, <channel>_recorded
+};
+
+// dir's timeseries.csv, and its summary.json and comparison.csv when they are there
+SimulationFolder read_simulation_folder(const std::string& dir);
+
+// touchdown and take-off from a summary (first_touchdown_s, takeoff_s), those it has
+std::vector<Event> simulation_events(const Json& summary);
+
+// the summary's numbers, the time histories by group (recorded beside simulated where compared),
+// peak tables of deformations and accelerations, and the stick figure of the point_<name>_x_m,
+// point_<name>_y_m columns; ids start with id_prefix, titles with title_prefix
+std::vector<Json> simulation_sections(const SimulationFolder& f, const std::string& id_prefix,
+                                      const std::string& title_prefix);
+
+}  // namespace kanegen::report

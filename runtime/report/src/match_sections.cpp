@@ -1,0 +1,100 @@
+#include "kanegen/report/match_sections.h"
+
+#include <filesystem>
+
+#include "kanegen/report/csv_columns.h"
+#include "kanegen/report/json_file.h"
+#include "kanegen/report/simulation_sections.h"
+
+namespace kanegen::report {
+namespace {
+
+Json text_or_dash(const Json& j, const char* key) {
+  if (!j.contains(key) || j[key].is_null()) return "-";
+  if (j[key].is_number()) return rounded(j[key].get<double>());
+  if (j[key].is_boolean()) return j[key].get<bool>() ? "yes" : "no";
+  return j[key];
+}
+
+Json trials_table(const Json& score) {
+  Json rows = Json::array();
+  for (const auto& [name, t] : score["trials"].items())
+    rows.push_back({name, text_or_dash(t, "fitted"), text_or_dash(t, "total"), text_or_dash(t, "match"),
+                    text_or_dash(t, "penalty"), text_or_dash(t, "failed")});
+  return table_item("Trials", {"trial", "fitted", "total", "match", "penalty", "failed"}, rows);
+}
+
+Json counts_table(const Json& score) {
+  Json rows = Json::array();
+  for (const char* k : {"fitted_mean", "simulations", "rounds", "failed_simulations"})
+    if (score.contains(k)) rows.push_back({k, text_or_dash(score, k)});
+  return table_item("Match", {"key", "value"}, rows);
+}
+
+Json penalty_table(const Json& penalties) {
+  Json rows = Json::array();
+  for (const auto& [name, p] : penalties.items())
+    rows.push_back({name, text_or_dash(p, "kind"), text_or_dash(p, "measured"), text_or_dash(p, "value")});
+  return table_item("Penalties", {"penalty", "kind", "measured", "adds"}, rows);
+}
+
+// a trial's breakdown: the component tree and the penalties, or its error
+Json breakdown_items(const Json& s) {
+  Json items = Json::array();
+  if (s.contains("error")) items.push_back(text_item("failed: " + s["error"].get<std::string>()));
+  if (s.contains("components")) {
+    Json rows = Json::array();
+    for (const auto& [name, c] : s["components"].items()) add_component_rows(name, c, 0, rows);
+    items.push_back(table_item("Components", {"component", "kind", "value"}, rows));
+  }
+  if (s.contains("penalties") && !s["penalties"].empty()) items.push_back(penalty_table(s["penalties"]));
+  return items;
+}
+
+Json convergence_plot(const CsvColumns& c) {
+  const std::vector<double>* sims = c.find("simulations");
+  const std::vector<double>* best = c.find("best_score");
+  if (!sims || !best) return nullptr;
+  return plot_item("Convergence", "best score", "simulations", *sims, {{"best score", *best}}, {}, true);
+}
+
+Json values_table(const Json& score) {
+  Json rows = Json::array();
+  for (const auto& [trial, t] : score["trials"].items())
+    if (t.contains("values"))
+      for (const auto& [name, v] : t["values"].items()) rows.push_back({trial, name, text_or_dash(t["values"], name.c_str())});
+  return table_item("Fitted values", {"trial", "number", "value"}, rows);
+}
+
+}  // namespace
+
+void add_component_rows(const std::string& name, const Json& c, int depth, Json& rows) {
+  rows.push_back({std::string(2 * depth, ' ') + name, text_or_dash(c, "kind"), text_or_dash(c, "value")});
+  if (c.contains("of") && c["of"].is_object())
+    for (const auto& [child, cc] : c["of"].items()) add_component_rows(child, cc, depth + 1, rows);
+}
+
+std::vector<Json> match_sections(const std::string& dir, const std::string& id, const std::string& title) {
+  const Json score = read_json_file(dir + "/score.json");
+  std::vector<Json> out;
+  Json overview = Json::array({counts_table(score), trials_table(score)});
+  const Json conv = convergence_plot(read_csv_columns(dir + "/convergence.csv"));
+  if (!conv.is_null()) overview.push_back(conv);
+  out.push_back(section(id + "score", title + "Score and convergence", overview));
+  for (const auto& [trial, t] : score["trials"].items()) {
+    const std::string tdir = dir + "/" + trial;
+    if (std::filesystem::exists(tdir + "/score.json"))
+      out.push_back(section(id + trial + "-breakdown", title + trial + ": score breakdown",
+                            breakdown_items(read_json_file(tdir + "/score.json"))));
+  }
+  out.push_back(section(id + "values", title + "Fitted values", Json::array({values_table(score)})));
+  for (const auto& [trial, t] : score["trials"].items()) {
+    const std::string tdir = dir + "/" + trial;
+    if (!std::filesystem::exists(tdir + "/timeseries.csv")) continue;
+    for (Json& s : simulation_sections(read_simulation_folder(tdir), id + trial + "-", title + trial + ": "))
+      out.push_back(std::move(s));
+  }
+  return out;
+}
+
+}  // namespace kanegen::report
