@@ -42,7 +42,8 @@ add_executable(kanegen
   cli/cmd_recording.cpp
   cli/cmd_scale.cpp
   cli/cmd_cache.cpp
+  cli/cmd_report.cpp
 )
-target_link_libraries(kanegen PRIVATE kanegen::jit kanegen::signal kanegen::simulate kanegen::match kanegen::data CLI11::CLI11 fmt::fmt
+target_link_libraries(kanegen PRIVATE kanegen::jit kanegen::signal kanegen::simulate kanegen::match kanegen::data kanegen::report CLI11::CLI11 fmt::fmt
   nlohmann_json::nlohmann_json)
 install(TARGETS kanegen)

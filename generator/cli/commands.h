@@ -18,5 +18,6 @@ void add_diagnose_command(CLI::App& app);
 void add_synthesize_command(CLI::App& app);
 void add_recording_command(CLI::App& app);
 void add_scale_command(CLI::App& app);
+void add_report_command(CLI::App& app);
 
 }  // namespace kanegen::cli

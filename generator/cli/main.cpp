@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   kanegen::cli::add_spectral_command(app);
   kanegen::cli::add_recording_command(app);
   kanegen::cli::add_scale_command(app);
+  kanegen::cli::add_report_command(app);
   kanegen::cli::add_cache_command(app);
   try {
     app.parse(argc, argv);

@@ -1,0 +1,86 @@
+// Loads a report in headless Chromium and checks what a reader sees: no console errors, one drawn
+// uPlot canvas with ink on it per plot of the report's data, every table, heat map and stick figure
+// there, the stick figure advancing when played and holding when paused, the slider moving it;
+// then takes a screenshot. Prints the load time and counts as JSON; exits 1 on a failed check.
+//   node browser_check.js REPORT.html SCREENSHOT.png CHROMIUM PLAYWRIGHT_CORE_DIR
+"use strict";
+const path = require("path");
+const [reportFile, screenshot, chromiumPath, playwrightDir] = process.argv.slice(2);
+const { chromium } = require(path.resolve(playwrightDir));
+
+function check(ok, what) {
+  if (!ok) throw new Error("check failed: " + what);
+}
+
+async function inkedPlots(page) {
+  // per plot element: drawn flag, canvas size, and the number of non-blank pixels
+  return page.$$eval(".item.plot", boxes => boxes.map(b => {
+    const c = b.querySelector("canvas");
+    if (!c) return { drawn: b.dataset.drawn, ink: 0 };
+    const d = c.getContext("2d").getImageData(0, 0, c.width, c.height).data;
+    let ink = 0;
+    for (let i = 3; i < d.length; i += 4) if (d[i] > 0) ink++;
+    return { drawn: b.dataset.drawn, width: c.width, height: c.height, ink: ink };
+  }));
+}
+
+async function checkStickFigures(page) {
+  const sticks = await page.$$(".item.stick");
+  for (const s of sticks) {
+    const canvas = await s.$("canvas"), play = await s.$("button.play"), slider = await s.$("input[type=range]");
+    const frame = async () => Number(await canvas.getAttribute("data-frame"));
+    check(await frame() === 0, "a stick figure starts at frame 0");
+    await play.click();
+    await page.waitForTimeout(1200);
+    const playing = await frame();
+    check(playing > 0, "the stick figure advances when played (frame " + playing + ")");
+    await play.click();
+    const paused = await frame();
+    await page.waitForTimeout(400);
+    check(await frame() === paused, "the stick figure holds when paused");
+    await slider.evaluate(e => { e.value = e.max; e.dispatchEvent(new Event("input")); });
+    check(await frame() === Number(await slider.getAttribute("max")), "the slider sets the frame");
+  }
+  return sticks.length;
+}
+
+(async () => {
+  const browser = await chromium.launch({ executablePath: chromiumPath, args: ["--no-sandbox"] });
+  const errors = [];
+  try {
+    const page = await browser.newPage({ viewport: { width: 1300, height: 900 } });
+    page.on("console", m => { if (m.type() === "error" || m.type() === "warning") errors.push(m.text()); });
+    page.on("pageerror", e => errors.push(String(e)));
+    page.on("request", r => { if (!r.url().startsWith("file:")) errors.push("fetched " + r.url()); });
+    const t0 = Date.now();
+    await page.goto("file://" + path.resolve(reportFile));
+    await page.waitForSelector("body[data-ready=true]", { timeout: 20000 });
+    const loadMs = Date.now() - t0;
+    const data = await page.$eval("#report-data", e => JSON.parse(e.textContent));
+    const want = type => data.sections.reduce((n, s) => n + s.items.filter(i => i.type === type).length, 0);
+    const plots = await inkedPlots(page);
+    check(want("plot") > 0, "the report has plots");
+    check(plots.length === want("plot"), plots.length + " plots drawn of " + want("plot"));
+    plots.forEach((p, i) => {
+      check(p.drawn === "true", "plot " + i + " drew");
+      check(p.width > 100 && p.height > 100, "plot " + i + " has a canvas");
+      check(p.ink > 500, "plot " + i + " has ink on its canvas (" + p.ink + " pixels)");
+    });
+    const tables = await page.$$eval(".item.table table", ts => ts.length);
+    check(tables === want("table"), tables + " tables of " + want("table"));
+    const heatmaps = await page.$$eval(".item.heatmap table", ts => ts.length);
+    check(heatmaps === want("heatmap"), heatmaps + " heat maps of " + want("heatmap"));
+    const sections = await page.$$eval("main > section", ss => ss.length);
+    check(sections === data.sections.length, "every section shown");
+    const licence = await page.$eval("#uplot-licence", e => e.textContent);
+    check(licence.includes("MIT License") && licence.includes("Leon Sorokin"), "uPlot's licence is in the page");
+    const sticks = await checkStickFigures(page);
+    check(sticks === want("stick"), sticks + " stick figures of " + want("stick"));
+    await page.screenshot({ path: screenshot, fullPage: true });
+    check(errors.length === 0, "no console errors: " + errors.join("; "));
+    console.log(JSON.stringify({ load_ms: loadMs, sections: sections, plots: plots.length, tables: tables,
+      heatmaps: heatmaps, stick_figures: sticks, screenshot: screenshot }));
+  } finally {
+    await browser.close();
+  }
+})().catch(e => { console.error(String(e.message || e)); process.exit(1); });
