@@ -1,4 +1,4 @@
-// kanegen run SCENARIO -o OUTDIR [--set name=value ...] [--list-parameters]
+// kanegen run SCENARIO -o OUTDIR [--set name=value ...] [--list-parameters] [--opensim]
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -8,6 +8,8 @@
 
 #include "commands.h"
 #include "jit.h"
+#include "kanegen/data/storage.h"
+#include "kanegen/fit/synthetic.h"
 #include "kanegen/simulate/simulation.h"
 
 namespace kanegen::cli {
@@ -34,13 +36,28 @@ void list_parameters(const simulate::ScenarioFile& f, const Model& m, const std:
   }
 }
 
+// the time series' angles (*_rad), forces (*_N) and torques (*_Nm) as OpenSim motion files in
+// dir: one at the output rate, resampled as a noise-free synthetic recording
+std::vector<std::string> write_opensim(const simulate::SimulationResult& r, double dt, const std::string& dir) {
+  fit::SynthesisSpec spec;
+  const auto ends = [](const std::string& s, const std::string& e) {
+    return s.size() > e.size() && s.compare(s.size() - e.size(), e.size(), e) == 0;
+  };
+  for (const std::string& c : r.columns) {
+    const char* unit = ends(c, "_rad") ? "rad" : ends(c, "_Nm") ? "N m" : ends(c, "_N") ? "N" : nullptr;
+    if (unit) spec.channels.push_back({c, c, unit, 1 / dt, 0, 0});
+  }
+  if (spec.channels.empty()) throw std::runtime_error("run --opensim: the scenario has no *_rad, *_N or *_Nm columns");
+  return data::write_opensim_motions(fit::synthesize_recording(r, spec, "simulation"), dir);
+}
+
 }  // namespace
 
 void add_run_command(CLI::App& app) {
   struct Opts {
     std::string scenario, out;
     std::vector<std::string> sets;
-    bool list = false;
+    bool list = false, opensim = false;
   };
   auto o = std::make_shared<Opts>();
   CLI::App* cmd = app.add_subcommand("run", "simulate a scenario file (docs/scenario-format.md): summary.json, timeseries.csv");
@@ -48,6 +65,8 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("-o,--out", o->out, "output folder: summary.json and timeseries.csv");
   cmd->add_option("--set", o->sets, "name=value: any number (or switch, text) of the scenario by its dotted name")
       ->take_all();
+  cmd->add_flag("--opensim", o->opensim,
+                "also write OUTDIR/opensim/: the angles (degrees), forces and torques as OpenSim motion files (.mot)");
   cmd->add_flag("--list-parameters", o->list, "print name, value, unit and origin of every number, and exit");
   cmd->callback([o]() {
     if (o->out.empty() && !o->list) throw std::runtime_error("run: give the output folder (-o OUTDIR)");
@@ -78,6 +97,8 @@ void add_run_command(CLI::App& app) {
     std::filesystem::create_directories(o->out);
     simulate::write_timeseries(r, o->out + "/timeseries.csv");
     simulate::write_summary(r, o->out + "/summary.json");
+    const std::vector<std::string> motions =
+        o->opensim ? write_opensim(r, sim.dt_out, o->out + "/opensim") : std::vector<std::string>{};
     const std::string outcome =
         r.taken_off ? fmt::format("take-off at {:.4f} s after {:.4f} s of contact", r.first_touchdown_s + r.contact_time_s,
                                   r.contact_time_s)
@@ -87,6 +108,7 @@ void add_run_command(CLI::App& app) {
                o->scenario, m.name(), m.nu(), outcome,
                r.taken_off && sim.jump.enabled ? fmt::format("{:.4f} m", r.jump_height_m) : std::string("-"),
                r.rhs_evaluations, r.wall_time_s, o->out);
+    for (const std::string& f : motions) fmt::print("wrote {}\n", f);
   });
 }
 

@@ -23,3 +23,8 @@ add_test(NAME cli.cache_list_and_clean
 add_test(NAME cli.failed_simulation_keeps_its_samples
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/failure_test.sh $<TARGET_FILE:kanegen> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/failure)
 set_tests_properties(cli.failed_simulation_keeps_its_samples PROPERTIES ENVIRONMENT "KANEGEN_CACHE_DIR=${CMAKE_BINARY_DIR}/model-cache")
+
+# kanegen run --opensim: the time series as OpenSim motion files, the same numbers
+add_test(NAME cli.run_writes_opensim_motions
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_opensim_test.sh $<TARGET_FILE:kanegen> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/opensim)
+set_tests_properties(cli.run_writes_opensim_motions PROPERTIES ENVIRONMENT "KANEGEN_CACHE_DIR=${CMAKE_BINARY_DIR}/model-cache")
