@@ -41,11 +41,11 @@
   }
 
   function plot(item, box) {
-    const recordedPair = item.series.length === 2 && item.series[1].label === "recorded";
+    // a recording is drawn dashed in black under the simulations' colours
     const series = [{ label: item.x_label }].concat(item.series.map((s, i) => ({
       label: s.label,
-      stroke: recordedPair && i === 1 ? "#222" : palette[i % palette.length],
-      dash: recordedPair && i === 1 ? [6, 4] : undefined,
+      stroke: s.label === "recorded" ? "#222" : palette[i % palette.length],
+      dash: s.label === "recorded" ? [6, 4] : undefined,
       width: 1.5,
       spanGaps: false,
     })));

@@ -7,21 +7,21 @@ namespace {
 
 bool starts(const std::string& s, const char* p) { return s.rfind(p, 0) == 0; }
 
-bool ends(const std::string& s, const std::string& e) {
+}  // namespace
+
+bool ends_with(const std::string& s, const std::string& e) {
   return s.size() >= e.size() && s.compare(s.size() - e.size(), e.size(), e) == 0;
 }
-
-}  // namespace
 
 Group group_of(const std::string& name) {
   if (starts(name, "grf_")) return Group::grf;
   if (name.find("orientation") != std::string::npos || starts(name, "trunk_")) return Group::trunk;
   if (starts(name, "com_")) return Group::com;
-  if (ends(name, "_rad")) return Group::joint_angles;
+  if (ends_with(name, "_rad")) return Group::joint_angles;
   if (starts(name, "torque_")) return Group::torques;
   if (starts(name, "def_") || starts(name, "wob_") || starts(name, "compression_")) return Group::deformations;
   if (starts(name, "acc_")) return Group::accelerations;
-  if (ends(name, "_J")) return Group::energy;
+  if (ends_with(name, "_J")) return Group::energy;
   return Group::other;
 }
 
@@ -41,12 +41,12 @@ const char* group_title(Group g) {
 }
 
 Shown shown(const std::string& name) {
-  if (ends(name, "_rad")) return {180.0 / M_PI, "deg"};
-  if (group_of(name) == Group::deformations && ends(name, "_m")) return {1000.0, "mm"};
+  if (ends_with(name, "_rad")) return {180.0 / M_PI, "deg"};
+  if (group_of(name) == Group::deformations && ends_with(name, "_m")) return {1000.0, "mm"};
   static const std::pair<const char*, const char*> suffixes[] = {
       {"_m_s2", "m/s²"}, {"_m_s", "m/s"}, {"_Nm", "N m"}, {"_N", "N"}, {"_m", "m"}, {"_J", "J"}, {"_s", "s"}};
   for (const auto& [suffix, unit] : suffixes)
-    if (ends(name, suffix)) return {1, unit};
+    if (ends_with(name, suffix)) return {1, unit};
   return {1, ""};
 }
 

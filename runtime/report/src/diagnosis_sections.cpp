@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <limits>
 
+#include "kanegen/report/channels.h"
+#include "kanegen/report/csv_columns.h"
 #include "kanegen/report/json_file.h"
 #include "kanegen/report/simulation_sections.h"
 
@@ -14,14 +17,6 @@ std::size_t index_in(std::vector<std::string>& names, const std::string& n) {
   if (it != names.end()) return static_cast<std::size_t>(it - names.begin());
   names.push_back(n);
   return names.size() - 1;
-}
-
-Json cell(const Json& j, const char* key) {
-  if (!j.contains(key) || j[key].is_null()) return "-";
-  if (j[key].is_number()) return rounded(j[key].get<double>());
-  if (j[key].is_boolean()) return j[key].get<bool>() ? "yes" : "no";
-  if (j[key].is_string()) return j[key];
-  return j[key].dump();
 }
 
 // a round's candidates, the largest held-out improvement first
@@ -39,7 +34,7 @@ Json ranking_table(const Json& round) {
                     cell(c, "signature")});
   const Json& control = round["control"];
   rows.push_back({"(control)", 0, cell(control, "fit"), "", "", cell(control, "held_out_mean"), "", "", "", "", ""});
-  return table_item("Round " + cell(round, "round").dump() + ": candidates ranked",
+  return table_item("Round " + round.value("round", Json("?")).dump() + ": candidates ranked",
                     {"mechanism", "new numbers", "fit", "fit gain", "needed", "held-out mean", "held-out gain",
                      "needed", "passed", "", "signature"},
                     rows);
@@ -51,24 +46,73 @@ Json rule_table(const Json& rule) {
   return table_item("The rule", {"", ""}, rows);
 }
 
-// the trial's comparison before (base) and after the diagnosis, recorded once, simulated twice
+// values (at times t) linearly interpolated at the times x; NaN outside t
+std::vector<double> interpolated(const std::vector<double>& t, const std::vector<double>& values, const std::vector<double>& x) {
+  std::vector<double> out(x.size(), std::numeric_limits<double>::quiet_NaN());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (t.empty() || x[i] < t.front() || x[i] > t.back()) continue;
+    while (k + 1 < t.size() && t[k + 1] < x[i]) ++k;
+    if (k + 1 == t.size() || t[k + 1] == t[k]) {
+      out[i] = values[k];
+      continue;
+    }
+    const double w = (x[i] - t[k]) / (t[k + 1] - t[k]);
+    out[i] = (1 - w) * values[k] + w * values[k + 1];
+  }
+  return out;
+}
+
+// a trial's compared channels before (the base fit) and after the diagnosis, on the base fit's
+// time, recorded once
 Json before_after_plots(const std::string& before_dir, const std::string& after_dir, const std::string& trial) {
   Json items = Json::array();
   const std::string b = before_dir + "/" + trial + "/comparison.csv", a = after_dir + "/" + trial + "/comparison.csv";
   if (!std::filesystem::exists(b) || !std::filesystem::exists(a)) return items;
   const CsvColumns before = read_csv_columns(b), after = read_csv_columns(a);
+  const std::string suffix = "_simulated";
   for (std::size_t i = 1; i < before.names.size(); ++i) {
     const std::string& n = before.names[i];
-    const std::string suffix = "_simulated";
-    if (n.size() <= suffix.size() || n.compare(n.size() - suffix.size(), suffix.size(), suffix) != 0) continue;
+    if (!ends_with(n, suffix)) continue;
     const std::string ch = n.substr(0, n.size() - suffix.size());
     const std::vector<double>* rec = before.find(ch + "_recorded");
     const std::vector<double>* aft = after.find(n);
-    if (!rec || !aft || aft->size() != before.rows()) continue;
-    items.push_back(plot_item(trial + ": " + ch, ch, "time (s)", before.columns[0],
-                              {{"before", before.columns[i]}, {"after", *aft}, {"recorded", *rec}}, {}));
+    if (!rec || !aft) continue;
+    const Shown sh = shown(ch);
+    items.push_back(plot_item(ch, sh.unit.empty() ? ch : ch + " (" + sh.unit + ")", "time (s)", before.columns[0],
+                              {{"before", scaled(before.columns[i], sh)},
+                               {"after", scaled(interpolated(after.columns[0], *aft, before.columns[0]), sh)},
+                               {"recorded", scaled(*rec, sh)}},
+                              {}));
   }
   return items;
+}
+
+// the base fit's folder: base/seed_S of the seed with the best score
+std::string base_fit_dir(const std::string& dir, const Json& d) {
+  const Json seeds = d["rule"].value("seeds", Json::array()), scores = d["base"].value("seeds", Json::array());
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < std::min(seeds.size(), scores.size()); ++i)
+    if (scores[i].get<double>() < scores[best].get<double>()) best = i;
+  return dir + "/base/seed_" + (seeds.empty() ? std::string("1") : seeds[best].dump());
+}
+
+// the fitted trials (in where, not held out) and the held-out ones, each before and after
+void add_before_after(const std::string& dir, const Json& d, std::vector<Json>& out) {
+  if (!d.contains("after") || !d["after"].contains("fit_files")) return;
+  const std::string after_fit = d["after"]["fit_files"].get<std::string>();
+  const std::string after_root = std::filesystem::path(after_fit).parent_path().string();
+  const Json held_out = d["base"].value("held_out", Json::object());
+  const Json trials = d["where"].value("trials", Json::object());
+  for (const auto& [trial, w] : trials.items()) {
+    const bool fitted = !held_out.contains(trial);
+    const std::string before = fitted ? base_fit_dir(dir, d) : dir + "/base/held_out_" + trial + "/fit";
+    const std::string after = fitted ? after_fit : after_root + "/held_out_" + trial + "/fit";
+    const Json items = before_after_plots(before, after, trial);
+    if (!items.empty())
+      out.push_back(section("before-after-" + trial, std::string(fitted ? "Fitted" : "Held-out") + " trial " + trial +
+                                                         ": before and after", items));
+  }
 }
 
 }  // namespace
@@ -103,12 +147,16 @@ std::vector<Json> diagnosis_sections(const std::string& dir) {
   out.push_back(section("summary", "Summary", intro));
   Json where = Json::array();
   if (d.contains("where") && d["where"].contains("trials"))
-    for (const auto& [trial, t] : d["where"]["trials"].items()) where.push_back(where_heatmap(trial, t));
+    for (const auto& [trial, t] : d["where"]["trials"].items()) {
+      Json h = where_heatmap(trial, t);
+      if (!h["rows"].empty()) where.push_back(std::move(h));
+    }
   if (!where.empty()) out.push_back(section("where", "Where the base fit differs", where));
   Json ranked = Json::array();
   if (d.contains("rounds"))
     for (const Json& r : d["rounds"]) ranked.push_back(ranking_table(r));
   if (!ranked.empty()) out.push_back(section("candidates", "Candidates", ranked));
+  add_before_after(dir, d, out);
   return out;
 }
 

@@ -18,6 +18,15 @@ Json rounded(const std::vector<double>& values) {
   return a;
 }
 
+Json cell(const Json& j, const std::string& key) {
+  if (!j.is_object() || !j.contains(key) || j[key].is_null()) return "-";
+  const Json& v = j[key];
+  if (v.is_number()) return rounded(v.get<double>());
+  if (v.is_boolean()) return v.get<bool>() ? "yes" : "no";
+  if (v.is_string()) return v;
+  return v.dump();
+}
+
 Json plot_item(const std::string& title, const std::string& y_label, const std::string& x_label,
                const std::vector<double>& x, const std::vector<Series>& series, const std::vector<Event>& events,
                bool log_y) {
@@ -41,9 +50,17 @@ Json heatmap_item(const std::string& title, const std::vector<std::string>& rows
 
 namespace {
 
+// positions to 0.1 mm
+Json millimetre_tenths(const std::vector<double>& metres) {
+  Json a = Json::array();
+  for (double v : metres) a.push_back(std::isfinite(v) ? Json(std::round(v * 1e4) / 1e4) : Json(nullptr));
+  return a;
+}
+
 Json points(const std::vector<StickPoint>& ps) {
   Json a = Json::array();
-  for (const StickPoint& p : ps) a.push_back({{"chain", p.chain}, {"name", p.name}, {"x", rounded(p.x)}, {"y", rounded(p.y)}});
+  for (const StickPoint& p : ps)
+    a.push_back({{"chain", p.chain}, {"name", p.name}, {"x", millimetre_tenths(p.x)}, {"y", millimetre_tenths(p.y)}});
   return a;
 }
 

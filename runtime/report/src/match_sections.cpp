@@ -9,32 +9,25 @@
 namespace kanegen::report {
 namespace {
 
-Json text_or_dash(const Json& j, const char* key) {
-  if (!j.contains(key) || j[key].is_null()) return "-";
-  if (j[key].is_number()) return rounded(j[key].get<double>());
-  if (j[key].is_boolean()) return j[key].get<bool>() ? "yes" : "no";
-  return j[key];
-}
-
 Json trials_table(const Json& score) {
   Json rows = Json::array();
   for (const auto& [name, t] : score["trials"].items())
-    rows.push_back({name, text_or_dash(t, "fitted"), text_or_dash(t, "total"), text_or_dash(t, "match"),
-                    text_or_dash(t, "penalty"), text_or_dash(t, "failed")});
+    rows.push_back({name, cell(t, "fitted"), cell(t, "total"), cell(t, "match"),
+                    cell(t, "penalty"), cell(t, "failed")});
   return table_item("Trials", {"trial", "fitted", "total", "match", "penalty", "failed"}, rows);
 }
 
 Json counts_table(const Json& score) {
   Json rows = Json::array();
   for (const char* k : {"fitted_mean", "simulations", "rounds", "failed_simulations"})
-    if (score.contains(k)) rows.push_back({k, text_or_dash(score, k)});
+    if (score.contains(k)) rows.push_back({k, cell(score, k)});
   return table_item("Match", {"key", "value"}, rows);
 }
 
 Json penalty_table(const Json& penalties) {
   Json rows = Json::array();
   for (const auto& [name, p] : penalties.items())
-    rows.push_back({name, text_or_dash(p, "kind"), text_or_dash(p, "measured"), text_or_dash(p, "value")});
+    rows.push_back({name, cell(p, "kind"), cell(p, "measured"), cell(p, "value")});
   return table_item("Penalties", {"penalty", "kind", "measured", "adds"}, rows);
 }
 
@@ -62,14 +55,14 @@ Json values_table(const Json& score) {
   Json rows = Json::array();
   for (const auto& [trial, t] : score["trials"].items())
     if (t.contains("values"))
-      for (const auto& [name, v] : t["values"].items()) rows.push_back({trial, name, text_or_dash(t["values"], name.c_str())});
+      for (const auto& [name, v] : t["values"].items()) rows.push_back({trial, name, cell(t["values"], name)});
   return table_item("Fitted values", {"trial", "number", "value"}, rows);
 }
 
 }  // namespace
 
 void add_component_rows(const std::string& name, const Json& c, int depth, Json& rows) {
-  rows.push_back({std::string(2 * depth, ' ') + name, text_or_dash(c, "kind"), text_or_dash(c, "value")});
+  rows.push_back({std::string(2 * depth, ' ') + name, cell(c, "kind"), cell(c, "value")});
   if (c.contains("of") && c["of"].is_object())
     for (const auto& [child, cc] : c["of"].items()) add_component_rows(child, cc, depth + 1, rows);
 }

@@ -12,10 +12,8 @@ namespace {
 
 const char* const simulated_suffix = "_simulated";
 const char* const recorded_suffix = "_recorded";
-
-bool ends(const std::string& s, const std::string& e) {
-  return s.size() >= e.size() && s.compare(s.size() - e.size(), e.size(), e) == 0;
-}
+// a stick figure's frames at most: smooth at a tenth of real time for a second of movement
+const std::size_t stick_frames = 300;
 
 std::string stem(const std::string& s, const std::string& suffix) { return s.substr(0, s.size() - suffix.size()); }
 
@@ -23,7 +21,7 @@ std::string stem(const std::string& s, const std::string& suffix) { return s.sub
 std::vector<std::string> compared_channels(const CsvColumns& c) {
   std::vector<std::string> names;
   for (const std::string& n : c.names)
-    if (ends(n, simulated_suffix) && c.find(stem(n, simulated_suffix) + recorded_suffix))
+    if (ends_with(n, simulated_suffix) && c.find(stem(n, simulated_suffix) + recorded_suffix))
       names.push_back(stem(n, simulated_suffix));
   return names;
 }
@@ -148,10 +146,11 @@ std::vector<Json> simulation_sections(const SimulationFolder& f, const std::stri
     if (g == Group::deformations || g == Group::accelerations) items.push_back(peak_table(f.timeseries, g));
     out.push_back(section(id + group_id(g), title + group_title(g), items));
   }
-  const std::vector<StickPoint> points = stick_points(f.timeseries);
+  const std::vector<std::size_t> frames = frame_rows(f.timeseries.rows(), stick_frames);
+  const std::vector<StickPoint> points = stick_points(f.timeseries, frames);
   if (!points.empty())
     out.push_back(section(id + "stick", title + "Stick figure",
-                          Json::array({stick_item("simulation", f.timeseries.columns[0], points, {})})));
+                          Json::array({stick_item("simulation", at_rows(f.timeseries.columns[0], frames), points, {})})));
   return out;
 }
 

@@ -1,8 +1,25 @@
 #include "kanegen/report/stick_figure.h"
 
+#include <algorithm>
+
 namespace kanegen::report {
 
-std::vector<StickPoint> stick_points(const CsvColumns& ts) {
+std::vector<double> at_rows(const std::vector<double>& values, const std::vector<std::size_t>& rows) {
+  std::vector<double> out;
+  out.reserve(rows.size());
+  for (std::size_t r : rows) out.push_back(values[r]);
+  return out;
+}
+
+std::vector<std::size_t> frame_rows(std::size_t n, std::size_t max_frames) {
+  std::vector<std::size_t> rows;
+  if (n == 0) return rows;
+  const std::size_t count = std::min(n, std::max<std::size_t>(max_frames, 2));
+  for (std::size_t i = 0; i < count; ++i) rows.push_back(count == 1 ? 0 : i * (n - 1) / (count - 1));
+  return rows;
+}
+
+std::vector<StickPoint> stick_points(const CsvColumns& ts, const std::vector<std::size_t>& rows) {
   std::vector<StickPoint> points;
   const std::string prefix = "point_", x_suffix = "_x_m";
   for (const std::string& n : ts.names) {
@@ -12,7 +29,7 @@ std::vector<StickPoint> stick_points(const CsvColumns& ts) {
     const std::size_t cut = id.find('_');
     const std::vector<double>* y = ts.find(prefix + id + "_y_m");
     if (cut == std::string::npos || cut == 0 || cut + 1 == id.size() || !y) continue;
-    points.push_back({id.substr(0, cut), id.substr(cut + 1), *ts.find(n), *y});
+    points.push_back({id.substr(0, cut), id.substr(cut + 1), at_rows(*ts.find(n), rows), at_rows(*y, rows)});
   }
   return points;
 }

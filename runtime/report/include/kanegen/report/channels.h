@@ -24,6 +24,9 @@ struct Shown {
 // by the name's unit suffix: _rad -> deg, deformations' _m -> mm, _N, _Nm, _m, _m_s, _m_s2, _J, _s
 Shown shown(const std::string& name);
 
+// whether name ends with suffix
+bool ends_with(const std::string& name, const std::string& suffix);
+
 // values (n) times s.scale
 std::vector<double> scaled(const std::vector<double>& values, const Shown& s);
 

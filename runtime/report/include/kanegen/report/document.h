@@ -32,6 +32,10 @@ Json plot_item(const std::string& title, const std::string& y_label, const std::
                const std::vector<double>& x, const std::vector<Series>& series, const std::vector<Event>& events,
                bool log_y = false);
 
+// object[key] as a table cell: a number rounded, a boolean "yes"/"no", text as it is, "-" where
+// missing or null, anything else as JSON text
+Json cell(const Json& object, const std::string& key);
+
 // a table: columns (m) names, rows each m cells (text, numbers or null)
 Json table_item(const std::string& title, const std::vector<std::string>& columns, const Json& rows);
 
@@ -45,7 +49,7 @@ struct StickPoint {
 };
 
 // a stick figure: each chain's points joined in order, animated over t (n); recorded points drawn
-// as markers
+// as markers; positions to 0.1 mm
 Json stick_item(const std::string& title, const std::vector<double>& t, const std::vector<StickPoint>& simulated,
                 const std::vector<StickPoint>& recorded);
 

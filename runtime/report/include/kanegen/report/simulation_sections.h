@@ -26,8 +26,8 @@ SimulationFolder read_simulation_folder(const std::string& dir);
 std::vector<Event> simulation_events(const Json& summary);
 
 // the summary's numbers, the time histories by group (recorded beside simulated where compared),
-// peak tables of deformations and accelerations, and the stick figure of the point_<name>_x_m,
-// point_<name>_y_m columns; ids start with id_prefix, titles with title_prefix
+// peak tables of deformations and accelerations, and the stick figure of the point_<chain>_<name>
+// columns (stick_figure.h; at most 300 frames); ids start with id_prefix, titles with title_prefix
 std::vector<Json> simulation_sections(const SimulationFolder& f, const std::string& id_prefix,
                                       const std::string& title_prefix);
 

@@ -10,6 +10,13 @@
 
 namespace kanegen::report {
 
-std::vector<StickPoint> stick_points(const CsvColumns& timeseries);
+// the points at the rows `rows` (indices into the time series)
+std::vector<StickPoint> stick_points(const CsvColumns& timeseries, const std::vector<std::size_t>& rows);
+
+// at most max_frames of n rows, evenly spread, the first and the last among them
+std::vector<std::size_t> frame_rows(std::size_t n, std::size_t max_frames);
+
+// the values at the rows
+std::vector<double> at_rows(const std::vector<double>& values, const std::vector<std::size_t>& rows);
 
 }  // namespace kanegen::report
