@@ -4,9 +4,11 @@
 add_executable(kanegen_report_test
   csv_columns_test.cpp
   channels_test.cpp
+  stick_figure_test.cpp
   simulation_sections_test.cpp
   match_sections_test.cpp
   diagnosis_sections_test.cpp
+  spectral_sections_test.cpp
   page_test.cpp
 )
 target_link_libraries(kanegen_report_test PRIVATE kanegen::report GTest::gtest_main)

@@ -4,7 +4,6 @@
 
 #include <gtest/gtest.h>
 
-#include "kanegen/report/stick_figure.h"
 #include "test_support.h"
 
 namespace kanegen::report {
@@ -102,14 +101,6 @@ TEST_F(SimulationSections, OverlaysTheRecordingWhereCompared) {
   EXPECT_EQ(numbers(plot["series"][1]["y"]), (std::vector<double>{10, 790, 1490}));
   // groups the comparison lacks come from the time series
   EXPECT_EQ((*find_section(ss, "t-angles"))["items"][0]["series"].size(), 1u);
-}
-
-TEST(StickFigure, SpreadsItsFramesOverTheRows) {
-  EXPECT_EQ(frame_rows(3, 300), (std::vector<std::size_t>{0, 1, 2}));
-  EXPECT_EQ(frame_rows(10, 4), (std::vector<std::size_t>{0, 3, 6, 9}));
-  EXPECT_EQ(frame_rows(1, 300), (std::vector<std::size_t>{0}));
-  EXPECT_TRUE(frame_rows(0, 300).empty());
-  EXPECT_EQ(at_rows({5, 6, 7, 8}, {0, 3}), (std::vector<double>{5, 8}));
 }
 
 }  // namespace
