@@ -40,7 +40,7 @@ double measure(const Penalty& p, double m) {
 }  // namespace
 
 PenaltyValue evaluate_penalty(const Penalty& p, const Comparison& c) {
-  PenaltyValue out{p.name, p.kind, -std::numeric_limits<double>::infinity(), 0};
+  PenaltyValue out{p.name, p.kind, -std::numeric_limits<double>::infinity(), 0, p.limit, p.lo, p.hi};
   for (double x : raw_values(p, c)) {
     const double m = measure(p, p.scale * x + p.offset);
     if (!std::isfinite(m)) {

@@ -31,8 +31,12 @@ nlohmann::ordered_json to_json(const Breakdown& b) {
   j["penalty"] = number(b.penalty);
   j["components"] = json::object({{b.root.name, component_json(b.root)}});
   json penalties = json::object();
-  for (const PenaltyValue& p : b.penalties)
-    penalties[p.name] = json::object({{"kind", kind_name(p.kind)}, {"measured", number(p.measured)}, {"value", number(p.value)}});
+  for (const PenaltyValue& p : b.penalties) {
+    json one = json::object({{"kind", kind_name(p.kind)}, {"measured", number(p.measured)}, {"value", number(p.value)}});
+    if (p.kind == Penalty::Kind::over_limit) one["limit"] = number(p.limit);
+    if (p.kind == Penalty::Kind::outside_range) one["range"] = json::array({number(p.lo), number(p.hi)});
+    penalties[p.name] = one;
+  }
   j["penalties"] = penalties;
   return j;
 }

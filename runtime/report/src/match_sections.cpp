@@ -27,8 +27,9 @@ Json counts_table(const Json& score) {
 Json penalty_table(const Json& penalties) {
   Json rows = Json::array();
   for (const auto& [name, p] : penalties.items())
-    rows.push_back({name, cell(p, "kind"), cell(p, "measured"), cell(p, "value")});
-  return table_item("Penalties", {"penalty", "kind", "measured", "adds"}, rows);
+    rows.push_back({name, cell(p, "kind"), cell(p, "measured"), p.contains("range") ? cell(p, "range") : cell(p, "limit"),
+                    cell(p, "value")});
+  return table_item("Penalties: measured against their limits", {"penalty", "kind", "measured", "limit", "adds"}, rows);
 }
 
 // a trial's breakdown: the component tree and the penalties, or its error

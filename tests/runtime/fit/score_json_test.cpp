@@ -43,6 +43,38 @@ weight = 0.5
                           .dump());
 }
 
+TEST(ScoreJson, PenaltiesGiveTheirThresholds) {
+  const ScoreDefinition d = definition(R"(
+[score]
+total = "a"
+[[score.component]]
+name = "a"
+kind = "scalar"
+scalar = "a"
+[[score.penalty]]
+name = "slip"
+kind = "over_limit"
+scalar = "a"
+scale = 1000
+limit = 26.5
+weight = 0.1
+[[score.penalty]]
+name = "rom"
+kind = "outside_range"
+scalar = "a"
+range = [45, 180]
+)");
+  Comparison c;
+  c.simulated_scalars = {{"a", 0.03}};
+  c.recorded_scalars = {{"a", 0}};
+  const nlohmann::ordered_json p = to_json(evaluate(d, c))["penalties"];
+  EXPECT_EQ(p["slip"]["measured"].get<double>(), 30.0);
+  EXPECT_EQ(p["slip"]["limit"].get<double>(), 26.5);
+  EXPECT_FALSE(p["slip"].contains("range"));
+  EXPECT_EQ(p["rom"]["range"], nlohmann::ordered_json({45.0, 180.0}));
+  EXPECT_FALSE(p["rom"].contains("limit"));
+}
+
 TEST(ScoreJson, NonFiniteValuesAreNull) {
   const ScoreDefinition d = definition("[score]\ntotal = \"a\"\n[[score.component]]\nname = \"a\"\nkind = \"scalar\"\nscalar = \"a\"\n");
   Comparison c;

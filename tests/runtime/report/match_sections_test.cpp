@@ -25,7 +25,8 @@ class MatchSections : public ::testing::Test {
     test::write(dir + "/a/score.json", R"({"total": 1.5, "match": 1.25, "penalty": 0.25,
         "components": {"score": {"kind": "rms_of", "value": 1.25, "of": {"grf": {"kind": "rms", "value": 1.0},
                                                                          "angles": {"kind": "rms", "value": 1.5}}}},
-        "penalties": {"slip": {"kind": "over_limit", "measured": 0.03, "value": 0.25}}, "fitted": true})");
+        "penalties": {"slip": {"kind": "over_limit", "measured": 0.03, "value": 0.25, "limit": 0.0265},
+                      "rom": {"kind": "outside_range", "measured": 0, "value": 0, "range": [45, 180]}}, "fitted": true})");
     test::write(dir + "/a/timeseries.csv", "time_s,grf_y_N\n0,1\n0.5,2\n");
     test::write(dir + "/a/comparison.csv", "time_s,grf_vertical_N_simulated,grf_vertical_N_recorded\n0,1,1.5\n0.5,2,2.5\n");
     test::write(dir + "/b/score.json", R"({"total": 1000, "error": "CVODE failed at t = 0.1", "fitted": false})");
@@ -51,7 +52,8 @@ TEST_F(MatchSections, BreaksEachTrialsScoreDown) {
   const std::vector<Json> ss = match_sections(dir, "", "");
   const Json& a = (*find_section(ss, "a-breakdown"))["items"];
   EXPECT_EQ(a[0]["rows"], Json({{"score", "rms_of", 1.25}, {"  grf", "rms", 1.0}, {"  angles", "rms", 1.5}}));
-  EXPECT_EQ(a[1]["rows"][0], Json({"slip", "over_limit", 0.03, 0.25}));
+  EXPECT_EQ(a[1]["rows"][0], Json({"slip", "over_limit", 0.03, 0.0265, 0.25}));
+  EXPECT_EQ(a[1]["rows"][1], Json({"rom", "outside_range", 0, "[45,180]", 0}));
   const Json& b = (*find_section(ss, "b-breakdown"))["items"];
   EXPECT_EQ(b[0]["text"], "failed: CVODE failed at t = 0.1");
   EXPECT_EQ((*find_section(ss, "values"))["items"][0]["rows"][0], Json({"a", "k", 2.5}));

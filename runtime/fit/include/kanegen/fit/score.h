@@ -94,6 +94,8 @@ struct PenaltyValue {
   Penalty::Kind kind = Penalty::Kind::over_limit;
   double measured = 0;  // the largest m (over_limit, per_unit) or largest excursion (outside_range)
   double value = 0;     // what it adds to the total (>= 0 for finite inputs)
+  double limit = 0;     // over_limit: the penalty's limit (units of m)
+  double lo = 0, hi = 0;  // outside_range: its range (units of m)
 };
 
 struct Breakdown {
