@@ -79,7 +79,7 @@ Json before_after_plots(const std::string& before_dir, const std::string& after_
     const std::vector<double>* aft = after.find(n);
     if (!rec || !aft) continue;
     const Shown sh = shown(ch);
-    items.push_back(plot_item(ch, sh.unit.empty() ? ch : ch + " (" + sh.unit + ")", "time (s)", before.columns[0],
+    items.push_back(plot_item(ch, sh.unit.empty() ? ch : sh.unit, "time (s)", before.columns[0],
                               {{"before", scaled(before.columns[i], sh)},
                                {"after", scaled(interpolated(after.columns[0], *aft, before.columns[0]), sh)},
                                {"recorded", scaled(*rec, sh)}},

@@ -26,9 +26,8 @@ std::vector<std::string> compared_channels(const CsvColumns& c) {
   return names;
 }
 
-std::string axis_label(const std::string& name, const Shown& s) {
-  return s.unit.empty() ? name : name + " (" + s.unit + ")";
-}
+// the unit (the plot's title names the column), else the name
+std::string axis_label(const std::string& name, const Shown& s) { return s.unit.empty() ? name : s.unit; }
 
 Json compared_plot(const CsvColumns& c, const std::string& channel, const std::vector<Event>& events) {
   const Shown s = shown(channel);

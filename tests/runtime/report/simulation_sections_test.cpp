@@ -52,7 +52,8 @@ TEST_F(SimulationSections, PlotsTheColumnsAsTheyAreInTheFile) {
   EXPECT_EQ(plot["events"][1]["t"].get<double>(), 0.002);
   // angles in degrees
   const Json& knee = (*find_section(ss, "angles"))["items"][0];
-  EXPECT_EQ(knee["y_label"], "knee_rad (deg)");
+  EXPECT_EQ(knee["title"], "knee_rad");
+  EXPECT_EQ(knee["y_label"], "deg");
   const std::vector<double> deg = numbers(knee["series"][0]["y"]);
   for (std::size_t i = 0; i < deg.size(); ++i)
     EXPECT_NEAR(deg[i], (*f.timeseries.find("knee_rad"))[i] * 180 / M_PI, 1e-5 * std::fabs(deg[i]));
