@@ -70,19 +70,14 @@ Json before_after_plots(const std::string& before_dir, const std::string& after_
   const std::string b = before_dir + "/" + trial + "/comparison.csv", a = after_dir + "/" + trial + "/comparison.csv";
   if (!std::filesystem::exists(b) || !std::filesystem::exists(a)) return items;
   const CsvColumns before = read_csv_columns(b), after = read_csv_columns(a);
-  const std::string suffix = "_simulated";
-  for (std::size_t i = 1; i < before.names.size(); ++i) {
-    const std::string& n = before.names[i];
-    if (!ends_with(n, suffix)) continue;
-    const std::string ch = n.substr(0, n.size() - suffix.size());
-    const std::vector<double>* rec = before.find(ch + "_recorded");
-    const std::vector<double>* aft = after.find(n);
-    if (!rec || !aft) continue;
+  for (const std::string& ch : compared_channels(before)) {
+    const std::vector<double>* aft = after.find(ch + "_simulated");
+    if (!aft) continue;
     const Shown sh = shown(ch);
     items.push_back(plot_item(ch, sh.unit.empty() ? ch : sh.unit, "time (s)", before.columns[0],
-                              {{"before", scaled(before.columns[i], sh)},
+                              {{"before", scaled(*before.find(ch + "_simulated"), sh)},
                                {"after", scaled(interpolated(after.columns[0], *aft, before.columns[0]), sh)},
-                               {"recorded", scaled(*rec, sh)}},
+                               {"recorded", scaled(*before.find(ch + "_recorded"), sh)}},
                               {}));
   }
   return items;

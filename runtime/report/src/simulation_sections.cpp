@@ -17,15 +17,6 @@ const std::size_t stick_frames = 300;
 
 std::string stem(const std::string& s, const std::string& suffix) { return s.substr(0, s.size() - suffix.size()); }
 
-// the compared channels' names, in the file's order
-std::vector<std::string> compared_channels(const CsvColumns& c) {
-  std::vector<std::string> names;
-  for (const std::string& n : c.names)
-    if (ends_with(n, simulated_suffix) && c.find(stem(n, simulated_suffix) + recorded_suffix))
-      names.push_back(stem(n, simulated_suffix));
-  return names;
-}
-
 // the unit (the plot's title names the column), else the name
 std::string axis_label(const std::string& name, const Shown& s) { return s.unit.empty() ? name : s.unit; }
 
@@ -116,6 +107,14 @@ void add_movement_groups(const SimulationFolder& f, const std::vector<Event>& ev
 }
 
 }  // namespace
+
+std::vector<std::string> compared_channels(const CsvColumns& c) {
+  std::vector<std::string> names;
+  for (const std::string& n : c.names)
+    if (ends_with(n, simulated_suffix) && c.find(stem(n, simulated_suffix) + recorded_suffix))
+      names.push_back(stem(n, simulated_suffix));
+  return names;
+}
 
 SimulationFolder read_simulation_folder(const std::string& dir) {
   SimulationFolder f;

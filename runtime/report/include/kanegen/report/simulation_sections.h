@@ -22,6 +22,10 @@ struct SimulationFolder {
 // dir's timeseries.csv, and its summary.json and comparison.csv when they are there
 SimulationFolder read_simulation_folder(const std::string& dir);
 
+// the channels of a comparison: each <channel> with both <channel>_simulated and
+// <channel>_recorded, in the file's order
+std::vector<std::string> compared_channels(const CsvColumns& comparison);
+
 // touchdown and take-off from a summary (first_touchdown_s, takeoff_s), those it has
 std::vector<Event> simulation_events(const Json& summary);
 
