@@ -1,7 +1,8 @@
 // Loads a report in headless Chromium and checks what a reader sees: no console errors, one drawn
 // uPlot canvas with ink on it per plot of the report's data, every table, heat map and stick figure
 // there, the stick figure advancing when played and holding when paused, the slider moving it;
-// then takes a screenshot. Prints the load time and counts as JSON; exits 1 on a failed check.
+// then takes a screenshot. Prints the load times (load_ms from the driver's request to the drawn
+// page, page_ms as the page counts it) and counts as JSON; exits 1 on a failed check.
 //   node browser_check.js REPORT.html SCREENSHOT.png CHROMIUM PLAYWRIGHT_CORE_DIR
 "use strict";
 const path = require("path");
@@ -56,6 +57,8 @@ async function checkStickFigures(page) {
     await page.goto("file://" + path.resolve(reportFile));
     await page.waitForSelector("body[data-ready=true]", { timeout: 20000 });
     const loadMs = Date.now() - t0;
+    // from the navigation's start to the drawn page, as the page measures it (an upper bound)
+    const pageMs = Math.round(await page.evaluate(() => performance.now()));
     const data = await page.$eval("#report-data", e => JSON.parse(e.textContent));
     const want = type => data.sections.reduce((n, s) => n + s.items.filter(i => i.type === type).length, 0);
     const plots = await inkedPlots(page);
@@ -78,7 +81,7 @@ async function checkStickFigures(page) {
     check(sticks === want("stick"), sticks + " stick figures of " + want("stick"));
     await page.screenshot({ path: screenshot, fullPage: true });
     check(errors.length === 0, "no console errors: " + errors.join("; "));
-    console.log(JSON.stringify({ load_ms: loadMs, sections: sections, plots: plots.length, tables: tables,
+    console.log(JSON.stringify({ load_ms: loadMs, page_ms: pageMs, sections: sections, plots: plots.length, tables: tables,
       heatmaps: heatmaps, stick_figures: sticks, screenshot: screenshot }));
   } finally {
     await browser.close();
