@@ -5,9 +5,14 @@
 # with nothing to look up at run time. Permissive like the rest of the runtime; no GiNaC.
 set(KANEGEN_UPLOT_DIR "${PROJECT_SOURCE_DIR}/node_modules/uplot" CACHE PATH "uPlot's npm package (tools/setup: npm ci)")
 set(uplot_js "${KANEGEN_UPLOT_DIR}/dist/uPlot.iife.min.js")
+# without uPlot the embedding runs at every build (its symbolic second output is never written), so
+# that the build takes uPlot in as soon as npm ci has fetched it
+set(embed_always "")
 if(NOT EXISTS "${uplot_js}")
   message(WARNING "kanegen: no uPlot in ${KANEGEN_UPLOT_DIR} (tools/setup fetches it with npm ci): "
     "kanegen report will say so instead of writing a report")
+  set(embed_always ${CMAKE_CURRENT_BINARY_DIR}/report_assets.check)
+  set_source_files_properties(${embed_always} PROPERTIES SYMBOLIC TRUE)
 endif()
 set(embedded
   "uplot_js=${uplot_js}"
@@ -24,7 +29,7 @@ foreach(entry IN LISTS embedded)
   endif()
 endforeach()
 string(REPLACE ";" "\\;" embedded_arg "${embedded}")
-add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp ${embed_always}
   COMMAND ${CMAKE_COMMAND} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp
     -DNAMESPACE=kanegen::report::assets "-DFILES=${embedded_arg}" -P ${PROJECT_SOURCE_DIR}/cmake/EmbedFiles.cmake
   DEPENDS ${embedded_files} ${PROJECT_SOURCE_DIR}/cmake/EmbedFiles.cmake
