@@ -28,3 +28,8 @@ set_tests_properties(cli.failed_simulation_keeps_its_samples PROPERTIES ENVIRONM
 add_test(NAME cli.time_varying_input
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/input_test.sh $<TARGET_FILE:kanegen> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/input)
 set_tests_properties(cli.time_varying_input PROPERTIES ENVIRONMENT "KANEGEN_CACHE_DIR=${CMAKE_BINARY_DIR}/model-cache")
+
+# kanegen run --opensim: the time series as OpenSim motion files, the same numbers
+add_test(NAME cli.run_writes_opensim_motions
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_opensim_test.sh $<TARGET_FILE:kanegen> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/opensim)
+set_tests_properties(cli.run_writes_opensim_motions PROPERTIES ENVIRONMENT "KANEGEN_CACHE_DIR=${CMAKE_BINARY_DIR}/model-cache")
