@@ -5,10 +5,19 @@ add_library(kanegen_generator
   src/kane.cpp
   src/codegen.cpp
   src/pipeline.cpp
-  src/autolev.cpp
+  src/autolev/lexer.cpp
+  src/autolev/parser.cpp
+  src/autolev/algebra.cpp
+  src/autolev/listing.cpp
+  src/autolev/evaluate.cpp
+  src/autolev/semantics.cpp
+  src/autolev/resolve.cpp
+  src/autolev/writer.cpp
+  src/autolev/import.cpp
 )
 add_library(kanegen::generator ALIAS kanegen_generator)
-target_include_directories(kanegen_generator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(kanegen_generator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # the runtime (permissive) for its atomic file writes
 target_link_libraries(kanegen_generator PUBLIC PkgConfig::GINAC fmt::fmt kanegen::runtime PRIVATE tomlplusplus::tomlplusplus)
 

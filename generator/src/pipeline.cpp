@@ -40,9 +40,7 @@ ModelSpec load_any_model_spec(const std::string& model_path, std::vector<std::st
   // an Autolev listing is imported in memory
   AutolevImport im = import_autolev(model_path);
   if (warnings) *warnings = im.warnings;
-  ModelSpec spec = load_model_spec_from_string(im.toml, model_path + ".toml");
-  spec.files = {model_path};
-  return spec;
+  return imported_model_spec(im);
 }
 
 GeneratedModel generate_model(const std::string& model_path, const std::string& source_root, const std::string& name) {

@@ -1,7 +1,11 @@
 # generator tests: errors, reuse, code emission
 add_executable(kanegen_generator_tests model_errors_test.cpp overlay_test.cpp loads_test.cpp codegen_test.cpp
-  autolev_test.cpp)
+  autolev/lexer_test.cpp autolev/parser_test.cpp autolev/algebra_test.cpp autolev/semantics_test.cpp
+  autolev/resolve_test.cpp autolev/writer_test.cpp autolev/import_test.cpp autolev/listings_test.cpp
+  autolev/fuzz_test.cpp)
 target_link_libraries(kanegen_generator_tests PRIVATE kanegen::jit GTest::gtest_main)
+# the importer's parts (generator/src/autolev/*.h) are tested one by one
+target_include_directories(kanegen_generator_tests PRIVATE ${PROJECT_SOURCE_DIR}/generator/src ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(kanegen_generator_tests PRIVATE KANEGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(kanegen_generator_tests PROPERTIES ENVIRONMENT "KANEGEN_CACHE_DIR=${CMAKE_BINARY_DIR}/model-cache")
 

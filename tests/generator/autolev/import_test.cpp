@@ -1,5 +1,5 @@
-// Autolev import: the PyDy examples Debian ships against closed forms and a second formulation,
-// TD_v2's two-point kinematics, and warnings for what is not supported.
+// Autolev import as a whole: the PyDy examples Debian ships against closed forms and a second
+// formulation, TD_v2's two-point kinematics, and how an import that stops reports itself.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -19,7 +19,7 @@ const std::string kPydy = "/usr/lib/python3/dist-packages/sympy/parsing/autolev/
 GeneratedModel imported(const std::string& path, std::vector<std::string>* warnings = nullptr) {
   AutolevImport im = import_autolev(path);
   if (warnings) *warnings = im.warnings;
-  return generate_model_from_spec(load_model_spec_from_string(im.toml, path + ".toml"), path);
+  return generate_model_from_spec(imported_model_spec(im), path);
 }
 GeneratedModel native(const std::string& text) {
   return generate_model_from_spec(load_model_spec_from_string(text, "t.toml"), "t.toml");
@@ -62,7 +62,7 @@ TEST(AutolevImport, MassSpringDamperMatchesClosedForm) {
   auto g = imported(kPydy + "mass_spring_damper.al", &w);
   // VARIABLES O is never assigned (INPUT O = 2): a parameter, with a warning
   ASSERT_EQ(w.size(), 1u);
-  EXPECT_NE(w[0].find(":3: variable 'O' is never assigned"), std::string::npos) << w[0];
+  EXPECT_NE(w[0].find(":3:11: variable 'O' is never assigned"), std::string::npos) << w[0];
   const double M = 1, K = 1, B = 0.2, G = 9.8, O = 2, x = 0.37, v = -0.8, t = 0.9;
   auto e = at(g, {x}, {v}, t);
   EXPECT_NEAR(e.M[0], M, 1e-14);
@@ -137,64 +137,50 @@ coordinate = "PHI"
   }
 }
 
-TEST(AutolevImport, NonMinPendulumAsWrittenWithWarnings) {
+TEST(AutolevImport, NonMinPendulumNeedsConstraintsAndIsRefused) {
   NEED(kPydy + "non_min_pendulum.al");
-  std::vector<std::string> w;
-  auto g = imported(kPydy + "non_min_pendulum.al", &w);
-  std::string all;
-  for (auto& x : w) all += x + "\n";
-  // the constraint statements are not imported: each is a warning with its line
-  for (const char* line : {".al:15: unsupported statement, ignored: DEPENDENT[1]", ".al:16: unsupported statement",
-                           ".al:19: unsupported statement", ".al:20: unsupported statement"})
-    EXPECT_NE(all.find(line), std::string::npos) << line << " in\n" << all;
-  // V_P_N> = DT(P_P_PN>, N) is minus the derivative of P's position: kept as written
-  EXPECT_NE(all.find(".al:12: the velocity of 'P'"), std::string::npos) << all;
-  // so the free particle's equations are M = m E, F = (-m g, 0) (its velocity is -q')
-  std::vector<double> p = g.system.p_defaults;
-  for (size_t i = 0; i < p.size(); ++i) p[i] = g.system.p_names[i] == "M" ? 2.0 : g.system.p_names[i] == "G" ? 9.81 : 1.0;
-  std::vector<double> zero(2, 0.0);
-  auto e = testing::evaluate(g.system, g.equations, 0, {0.3, 0.4}, {0.5, -0.2}, zero, {}, p);
-  EXPECT_NEAR(e.M[0], 2.0, 1e-14);
-  EXPECT_NEAR(e.M[3], 2.0, 1e-14);
-  EXPECT_NEAR(e.M[1], 0.0, 1e-14);
-  EXPECT_NEAR(e.F[0], -2.0 * 9.81, 1e-12);
-  EXPECT_NEAR(e.F[1], 0.0, 1e-12);
+  // its DEPENDENT and CONSTRAIN statements make it a one-degree-of-freedom pendulum; without them it
+  // would be a free particle, so the import stops at the first one
+  try {
+    import_autolev(kPydy + "non_min_pendulum.al");
+    FAIL() << "imported";
+  } catch (const AutolevError& e) {
+    EXPECT_EQ(e.where().line, 15);
+    EXPECT_EQ(e.where().column, 1);
+    EXPECT_NE(e.what_only().find("constraints are not supported"), std::string::npos) << e.what();
+  }
 }
 
-TEST(AutolevImport, UnsupportedStatementsWarnWithTheirLine) {
-  auto im = import_autolev_from_string(R"(newtonian n
-bodies a
-constants m, l, g
-motionvariables' q', u'
-simprot(n, a, 3, q)
-q' = u
-points o
-p_o_ao> = l*a1>
-v_o_n> = 0>
-v2pts(n, a, o, ao)
-mass a = m
-inertia a, 0, 0, m*l^2/12
-gravity(-g*n2>)
-dependent[1] = u
-solve(zero, u')
-frobnicate x
-zero = fr() + frstar()
-kane()
-)", "t.al");
-  std::string all;
-  for (auto& x : im.warnings) all += x + "\n";
-  EXPECT_NE(all.find("t.al:14: unsupported statement, ignored: dependent[1] = u"), std::string::npos) << all;
-  EXPECT_NE(all.find("t.al:15: unsupported statement, ignored: solve(zero, u')"), std::string::npos) << all;
-  EXPECT_NE(all.find("t.al:16: unsupported statement, ignored: frobnicate x"), std::string::npos) << all;
-  // and the rest is a valid model (a compound pendulum)
-  auto g = generate_model_from_spec(load_model_spec_from_string(im.toml, "t.al.toml"), "t.al");
-  EXPECT_EQ(g.system.q_names, std::vector<std::string>{"q"});
-  // an error names its line
+TEST(AutolevImport, AnErrorCarriesTheWarningsBeforeIt) {
+  const char* listing = "newtonian n\nbodies a\nconstants m\nmotionvariables' q', u'\nq' = u\n"
+                        "frobnicate(x)\nmass a = m\nsimprot(n, b, 3, q)\n";
   try {
-    import_autolev_from_string("newtonian n\nbodies a\nsimprot(n, b, 3, q)\n", "e.al");
+    import_autolev_from_string(listing, "e.al", AutolevOptions{true});
     FAIL() << "no error";
+  } catch (const AutolevError& e) {
+    EXPECT_EQ(e.where().str(), "e.al:8:12");
+    ASSERT_EQ(e.warnings().size(), 1u);
+    EXPECT_NE(e.warnings()[0].find("e.al:6:1: 'frobnicate'"), std::string::npos) << e.warnings()[0];
+    // what() prints both, the warnings first
+    std::string all = e.what();
+    EXPECT_LT(all.find("warning: e.al:6:1:"), all.find("e.al:8:12: 'b' is not a frame or body"));
+  }
+}
+
+TEST(AutolevImport, AnInvalidImportedModelIsReportedInTheListing) {
+  // a body whose mass centre is never placed is caught by the writer; a model the validator
+  // refuses is reported at the listing's line the element comes from, not in a file the user
+  // does not have
+  AutolevImport im = import_autolev_from_string(
+      "newtonian n\nbodies a\nconstants m, l\nmotionvariables' q', u'\nq' = u\nsimprot(n, a, 3, q)\n"
+      "points o\nv_o_n> = 0>\np_o_ao> = l*a1>\nmass a = m\ninertia a, 0, 0, -m\n",
+      "bad.al");
+  try {
+    imported_model_spec(im);
   } catch (const ModelError& e) {
-    EXPECT_NE(std::string(e.what()).find("e.al:3:"), std::string::npos) << e.what();
+    EXPECT_EQ(e.where().file, "bad.al") << e.what();
+    EXPECT_GE(e.where().line, 1) << e.what();
+    EXPECT_EQ(std::string(e.what()).find("(imported)"), std::string::npos) << e.what();
   }
 }
 
@@ -205,9 +191,9 @@ TEST(AutolevImport, ThesisListingTwoPointKinematics) {
   std::vector<std::string> w;
   auto g = imported(path, &w);
   ASSERT_EQ(w.size(), 3u);
-  EXPECT_NE(w[0].find(":571: v2pts(n, j, p18, p21): the distance from 'p18' to 'p21' depends on q26"), std::string::npos) << w[0];
-  EXPECT_NE(w[1].find(":573: v2pts(n, ijw, p43, p44): the distance from 'p43' to 'p44' depends on q19"), std::string::npos) << w[1];
-  EXPECT_NE(w[2].find(":574: v2pts(n, ijw, p43, ijwo): the distance from 'p43' to 'ijwo' depends on q19"), std::string::npos) << w[2];
+  EXPECT_NE(w[0].find(":571:1: v2pts(n, j, p18, p21): the distance from 'p18' to 'p21' depends on q26"), std::string::npos) << w[0];
+  EXPECT_NE(w[1].find(":573:1: v2pts(n, ijw, p43, p44): the distance from 'p43' to 'p44' depends on q19"), std::string::npos) << w[1];
+  EXPECT_NE(w[2].find(":574:1: v2pts(n, ijw, p43, ijwo): the distance from 'p43' to 'ijwo' depends on q19"), std::string::npos) << w[2];
   ASSERT_EQ(g.system.q.size(), 27u);
   for (int i = 0; i < 27; ++i) EXPECT_EQ(g.system.q_names[i], "q" + std::to_string(i + 1));
   // the mass matrix is symmetric positive definite at a random state (Cholesky succeeds)

@@ -1,0 +1,57 @@
+// Autolev listings: what each statement means (declarations, kinematics, loads, settings),
+// recorded in the Listing. Statements kanegen cannot reproduce are errors: constraints always,
+// statements that leave the equations of motion alone (linearisation, matrices kanegen does not
+// use, unknown commands) unless --permissive makes them warnings.
+#pragma once
+
+#include <vector>
+
+#include "autolev/evaluate.h"
+#include "autolev/lexer.h"
+#include "autolev/listing.h"
+#include "autolev/parser.h"
+
+namespace kanegen::gen::autolev {
+
+class StatementReader {
+ public:
+  explicit StatementReader(Listing& l) : l_(l), ev_(l) {}
+  // false when the statement ends the listing (EXIT)
+  bool read(const Statement& s);
+
+ private:
+  bool command(const std::string& head, const Statement& s);
+  void declaration(const std::string& head, const Statement& s);
+  void frames_and_points(const std::string& head, Parser& p);
+  void scalars(const std::string& head, Parser& p);
+  void mass(Parser& p);
+  void inertia(Parser& p);
+  void simprot(Parser& p);
+  void two_points(const std::string& head, Parser& p);
+  void gravity(Parser& p);
+  void load(bool torque, Parser& p, const Statement& s);
+  void solve(Parser& p);
+  void input(Parser& p);
+  void output(Parser& p);
+  void units(Parser& p, const Statement& s);
+  void encode(Parser& p);
+  void assignment(const Statement& s, size_t eq);
+  void scalar_assignment(const Token& name, int primes, const std::string& op, const Expr& rhs);
+  void vector_assignment(const Token& name, const std::string& op, const Expr& rhs);
+  void matrix_assignment(const Token& name, const Expr& rhs);
+  void zero_assignment(const Statement& s, const std::string& op, const Expr& rhs);
+  void unknown_command(const Statement& s);
+  ex constant_value(const DeclaredName& d);
+  double number(const Expr& e, const std::string& what);
+  Where at(const Token& t) const { return {t.line, t.column}; }
+  Where at(const Expr& e) const { return {e.line, e.column}; }
+
+  Listing& l_;
+  Evaluator ev_;
+  std::map<std::string, std::vector<std::string>> matrices_;  // name -> its element variables
+};
+
+// the commands and declarations the importer knows (for "did you mean")
+const std::vector<std::string>& known_commands();
+
+}  // namespace kanegen::gen::autolev
