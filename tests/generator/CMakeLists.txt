@@ -3,7 +3,7 @@ add_executable(kanegen_generator_tests model_errors_test.cpp overlay_test.cpp lo
   autolev/lexer_test.cpp autolev/parser_test.cpp autolev/algebra_test.cpp autolev/semantics_test.cpp
   autolev/resolve_test.cpp autolev/writer_test.cpp autolev/import_test.cpp autolev/listings_test.cpp
   autolev/fuzz_test.cpp)
-target_link_libraries(kanegen_generator_tests PRIVATE kanegen::jit GTest::gtest_main)
+target_link_libraries(kanegen_generator_tests PRIVATE kanegen::jit GTest::gtest_main nlohmann_json::nlohmann_json)
 # the importer's parts (generator/src/autolev/*.h) are tested one by one
 target_include_directories(kanegen_generator_tests PRIVATE ${PROJECT_SOURCE_DIR}/generator/src ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(kanegen_generator_tests PRIVATE KANEGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
