@@ -112,6 +112,9 @@ Value Evaluator::arithmetic(const Expr& e) {
       if (a.is_vec || b.is_vec) l_.error(at(e), "'^' of a vector");
       if (a.s.is_zero() && GiNaC::is_a<GiNaC::numeric>(b.s) && !GiNaC::ex_to<GiNaC::numeric>(b.s).is_positive())
         l_.error(at(e), "division by zero");
+      // exact powers of numbers are computed exactly: keep them of a sensible size
+      if (GiNaC::is_a<GiNaC::numeric>(b.s) && GiNaC::abs(GiNaC::ex_to<GiNaC::numeric>(b.s)) > 1000)
+        l_.error(at(e), "an exponent larger than 1000");
       return Value{false, GiNaC::pow(a.s, b.s), {}};
     default:
       l_.error(at(e), "unexpected expression");

@@ -219,6 +219,8 @@ std::vector<DeclaredName> Parser::declared_name(bool values) {
       ranges.push_back({a, b});
     } while (accept(",") && ranges.size() < 2);
     expect("}", "a name range");
+    if (ranges.size() == 2 && (ranges[0].second - ranges[0].first + 1) * (ranges[1].second - ranges[1].first + 1) > 10000)
+      fail_at(t.line, t.column, fmt::format("the name range of '{}' is too long", base));
     names = {base};
     for (auto [a, b] : ranges) {
       std::vector<std::string> longer;

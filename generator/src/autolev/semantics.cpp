@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <sstream>
 
 #include <fmt/format.h>
 
@@ -80,6 +82,14 @@ const std::vector<std::string>& known_commands() {
 
 bool StatementReader::read(const Statement& s) {
   l_.here = {s.line, s.column};
+  try {
+    return statement(s);
+  } catch (const AlgebraError& e) {
+    l_.error({s.line, s.column}, e.what());  // what cannot be formed, at the statement
+  }
+}
+
+bool StatementReader::statement(const Statement& s) {
   ev_.declare_unknown = false;
   const Token& first = s.tokens[0];
   // an assignment: the first '=' (or := += -= *= /=) outside parentheses
@@ -139,7 +149,69 @@ bool StatementReader::command(const std::string& head, const Statement& s) {
   else if (head == "output") output(p);
   else if (head == "units") units(p, s);
   else if (head == "encode") encode(p);
-  else unknown_command(s);
+  else if (!macro(s)) unknown_command(s);
+  return true;
+}
+
+// NAME(a, b): the macro file NAME.a next to the listing, with #1#, #2# replaced by the arguments.
+// Its statements are placed at the call; an error in one names the macro file's line.
+bool StatementReader::macro(const Statement& s) {
+  if (!s.tokens[1].is("(")) return false;
+  std::string dir = l_.path.substr(0, l_.path.find_last_of('/') + 1);
+  const std::string& name = s.tokens[0].text;
+  std::string file;
+  for (const std::string& candidate : {dir + name + ".a", dir + lower(name) + ".a", dir + name + ".A"}) {
+    std::ifstream test(candidate);
+    if (test) {
+      file = candidate;
+      break;
+    }
+  }
+  if (file.empty()) return false;
+  if (macro_depth_ > 8) l_.error(l_.here, fmt::format("{}(): macros call each other too deeply", name));
+  // the arguments as written, separated by the commas outside parentheses
+  std::vector<std::string> args{""};
+  int depth = 0;
+  size_t k = 2;
+  for (; k + 1 < s.tokens.size() && !(depth == 0 && s.tokens[k].is(")")); ++k) {
+    const Token& t = s.tokens[k];
+    if (t.is("(")) ++depth;
+    if (t.is(")")) --depth;
+    if (depth == 0 && t.is(",")) args.emplace_back();
+    else args.back() += t.text;
+  }
+  if (!s.tokens[k].is(")") || s.tokens[k + 1].kind != Token::end)
+    l_.error({s.tokens[k].line, s.tokens[k].column}, fmt::format("{}(...): expected ')' at the end of the macro call", name));
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string body = text.str();
+  for (size_t a = 0; a < args.size(); ++a) {
+    std::string mark = fmt::format("#{}#", a + 1);
+    for (size_t at = body.find(mark); at != std::string::npos; at = body.find(mark, at + args[a].size()))
+      body.replace(at, mark.size(), args[a]);
+  }
+  Where call = l_.here;
+  std::string shown = fmt::format("{}({})", name, fmt::join(args, ", "));
+  std::vector<Statement> stmts;
+  try {
+    stmts = read_statements(body, file);
+  } catch (const ModelError& e) {
+    l_.error(call, fmt::format("in {}: {}", shown, e.what()));
+  }
+  ++macro_depth_;
+  for (Statement st : stmts) {
+    int line = st.line;
+    for (Token& t : st.tokens) t.line = call.line, t.column = call.column;
+    try {
+      read(st);
+    } catch (const ModelError& e) {
+      l_.error(call, fmt::format("in {}, {}:{}: {}", shown, file, line, e.what_only()));
+    }
+    l_.here = call;
+  }
+  --macro_depth_;
+  l_.note(call, fmt::format("{} expanded from {}", shown, file));
   return true;
 }
 
@@ -583,6 +655,8 @@ void StatementReader::encode(Parser& p) {
       for (auto& el : it->second) l_.outputs.push_back({el, w});
     } else if (l_.scalar(name)) {
       l_.outputs.push_back({name, w});
+    } else if (skipped_.count(lower(name))) {
+      continue;  // its statements were not imported (--permissive)
     } else {
       l_.error(w, fmt::format("ENCODE: '{}' is not a named quantity or matrix", name));
     }
@@ -604,6 +678,7 @@ void StatementReader::assignment(const Statement& s, size_t eq) {
     if (head == "zero")
       l_.error(at(first), "ZERO[i] = ...: equations written by hand (constraints or extra equations) are not supported");
     l_.unsupported(at(first), fmt::format("'{}[...] = ...': matrix elements (such as a linearisation) are not supported", first.text));
+    skipped_.insert(lower(first.text));
     return;
   }
   Expr rhs = rhs_p.expression();

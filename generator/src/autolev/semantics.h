@@ -20,6 +20,7 @@ class StatementReader {
   bool read(const Statement& s);
 
  private:
+  bool statement(const Statement& s);
   bool command(const std::string& head, const Statement& s);
   void declaration(const std::string& head, const Statement& s);
   void frames_and_points(const std::string& head, Parser& p);
@@ -41,6 +42,7 @@ class StatementReader {
   void matrix_assignment(const Token& name, const Expr& rhs);
   void zero_assignment(const Statement& s, const std::string& op, const Expr& rhs);
   void unknown_command(const Statement& s);
+  bool macro(const Statement& s);
   ex constant_value(const DeclaredName& d);
   double number(const Expr& e, const std::string& what);
   Where at(const Token& t) const { return {t.line, t.column}; }
@@ -49,6 +51,8 @@ class StatementReader {
   Listing& l_;
   Evaluator ev_;
   std::map<std::string, std::vector<std::string>> matrices_;  // name -> its element variables
+  std::set<std::string> skipped_;                              // names whose statements --permissive skipped
+  int macro_depth_ = 0;
 };
 
 // the commands and declarations the importer knows (for "did you mean")

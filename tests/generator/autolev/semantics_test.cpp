@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <memory>
 
 #include "autolev/semantics.h"
@@ -165,6 +166,37 @@ TEST(AutolevSemantics, WhatCannotBeFormedIsAnErrorWhereItIs) {
   expect_error("constants a\nx = sin(a, a)\n", "s.al:2:5", "sin() takes 1 argument, found 2");
   expect_error("constants a\nx = taylor(a, 1)\n", "s.al:2:5", "function 'taylor' is not supported");
   expect_error("newtonian n\nbodies a\nw_a_n>> = 0>\n", "s.al:3:1", "dyadics are not supported");
+}
+
+}  // namespace
+}  // namespace kanegen::gen::autolev
+
+namespace kanegen::gen::autolev {
+namespace {
+
+// a macro file next to the listing: NAME(args) reads NAME.a with #1#, #2# replaced
+TEST(AutolevSemantics, MacroFilesAreExpandedAtTheCall) {
+  std::string dir = ::testing::TempDir();
+  {
+    std::ofstream m(dir + "spring.a");
+    m << "% spring(P, k): a vertical spring under P\nF#1#> = -#2#*dot(P_NO_#1#>, n2>)*n2>\nForce_#1#> += F#1#>\n";
+  }
+  Listing l(dir + "main.al", false);
+  StatementReader r(l);
+  for (const auto& st : read_statements(kPendulum + "points p\np_no_p> = l*a1>\nspring(p, 2*l)\n", l.path)) r.read(st);
+  ASSERT_EQ(l.loads.size(), 1u);
+  EXPECT_EQ(l.points[l.loads[0].on].name, "p");
+  EXPECT_EQ(l.loads[0].at.line, 9);  // placed at the call
+  // an error inside names the macro file's line, at the call
+  Listing bad(dir + "main.al", false);
+  StatementReader rb(bad);
+  try {
+    for (const auto& st : read_statements(kPendulum + "spring(zz, 1)\n", bad.path)) rb.read(st);
+    FAIL() << "no error";
+  } catch (const ModelError& e) {
+    EXPECT_EQ(e.where().line, 7);
+    EXPECT_NE(e.what_only().find("in spring(zz, 1), " + dir + "spring.a:2: '"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
