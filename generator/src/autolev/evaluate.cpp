@@ -134,10 +134,17 @@ ex Evaluator::scalar_named(const Expr& e) {
     auto parts = split_name(e.text);
     if (parts.size() == 2 && l_.place(parts[0]) && l_.place(parts[1]))
       l_.error(at(e), fmt::format("'{}': direction cosine matrices are not supported", e.text));
+    if (l_.skipped.count(k)) l_.unsupported(at(e), fmt::format("'{}' is left out of the import", e.text));
     if (!declare_unknown) l_.error(at(e), fmt::format("'{}' is not declared", e.text));
     s = &l_.declare_scalar(e.text, ScalarKind::constant, at(e));
   }
   if (e.primes == 0) return s->sym;
+  if (s->kind == ScalarKind::constant) return 0;
+  if (s->kind != ScalarKind::motion) {
+    // X' of a named quantity or input: its time derivative X_dt
+    ex d = l_.derivative_variable(k);
+    return e.primes == 1 ? d : l_.dt(d);
+  }
   if (e.primes == 1) return s->d1;
   if (e.primes == 2) return s->d2;
   l_.error(at(e), fmt::format("'{}' with {} primes", e.text, e.primes));
@@ -169,6 +176,11 @@ Vec Evaluator::vector_named(const Expr& e) {
     }
     if (kind == "w" || kind == "alf") {
       auto [a, b] = two_frames(parts, e);
+      for (int f : {a, b})
+        if (!l_.frames.oriented(f))
+          l_.error(at(e), fmt::format("'{}>': '{}' has no orientation; kanegen derives angular velocities from the "
+                                      "orientations (SIMPROT), a frame known only by its angular velocity is not "
+                                      "supported", name, l_.frame_name(f)));
       if (kind == "w") return subtract(l_.angular_velocity(a), l_.angular_velocity(b));
       return subtract(l_.angular_acceleration(a), l_.angular_acceleration(b));
     }
@@ -241,7 +253,7 @@ Value Evaluator::call(const Expr& e) {
     ex x = scalar(e.args[1]);
     if (!GiNaC::is_a<GiNaC::symbol>(x) || !l_.by_symbol.count(x) ||
         l_.scalars.at(l_.by_symbol.at(x)).kind == ScalarKind::motion)
-      l_.error(at(e), "D(E, x) is supported for x a constant or variable (not a motion variable: a linearisation)");
+      l_.unsupported(at(e), "D(E, x) is supported for x a constant or variable (not a motion variable: a linearisation)");
     return Value{false, scalar(e.args[0]).diff(GiNaC::ex_to<GiNaC::symbol>(x)), {}};
   }
   return kinematic_call(f, e);
@@ -344,7 +356,7 @@ Value Evaluator::mechanics_call(const std::string& f, const Expr& e) {
     }
     return Value{true, 0, out};
   }
-  l_.error(at(e), fmt::format("function '{}' is not supported", e.text));
+  l_.unsupported(at(e), fmt::format("function '{}' is not supported", e.text));
 }
 
 }  // namespace kanegen::gen::autolev

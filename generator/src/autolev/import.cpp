@@ -72,7 +72,9 @@ ModelSpec imported_model_spec(const AutolevImport& im) {
     int line = e.where().line;
     SourceLoc at{im.listing, 1, 1};
     if (line >= 1 && line <= static_cast<int>(im.origin.size())) at = im.origin[line - 1];
-    throw AutolevError(at, "the imported model is not valid: " + e.what_only(), im.warnings);
+    // the expression parser's own location (in brackets) is not the user's
+    std::string what = e.what_only().substr(0, e.what_only().find("\n["));
+    throw AutolevError(at, "the imported model is not valid: " + what.substr(0, what.find(" [GiNaC")), im.warnings);
   }
 }
 

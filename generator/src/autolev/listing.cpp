@@ -21,6 +21,7 @@ void Listing::warn(Where at, const std::string& what) { warnings.push_back({at, 
 void Listing::unsupported(Where at, const std::string& what) {
   if (!permissive) error(at, what + " (--permissive imports the listing without it)");
   warn(at, what + ": not imported (--permissive)");
+  throw SkipStatement{};
 }
 void Listing::note(Where at, const std::string& what) { notes.push_back({at, what}); }
 

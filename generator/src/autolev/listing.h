@@ -25,6 +25,9 @@ struct Where {
   int line = 0, column = 0;
 };
 
+// thrown by Listing::unsupported with --permissive: the statement is left out
+struct SkipStatement {};
+
 struct Diagnostic {
   Where at;
   std::string what;
@@ -108,8 +111,9 @@ class Listing {
   // ---- diagnostics: "path:line:col: what" ----
   [[noreturn]] void error(Where at, const std::string& what) const;
   void warn(Where at, const std::string& what);
-  // a statement kanegen does not import: an error, a warning with --permissive
-  void unsupported(Where at, const std::string& what);
+  // a statement kanegen does not import: an error; with --permissive a warning, and the statement
+  // is left out (SkipStatement)
+  [[noreturn]] void unsupported(Where at, const std::string& what);
   void note(Where at, const std::string& what);
   std::vector<std::string> formatted(const std::vector<Diagnostic>& d) const;
 
@@ -170,6 +174,7 @@ class Listing {
   std::map<std::string, InputValue> inputs;
   std::map<std::string, std::string> units;
   std::vector<std::pair<std::string, Where>> outputs;
+  std::set<std::string> skipped;  // names whose assignments --permissive left out
 
   // derivatives of named variables: X_dt, formed once X is known
   ex derivative_variable(const std::string& key);

@@ -33,6 +33,29 @@ std::set<std::string> speeds_in(const Listing& l, const ex& e) {
   return out;
 }
 
+// does anything the listing states use the motion variable (its value or derivatives)
+bool used(Listing& l, const Scalar& s) {
+  auto in = [&](const ex& e) { return e.has(s.sym) || e.has(s.d1) || e.has(s.d2); };
+  auto in_vec = [&](const Vec& v) {
+    for (auto& [f, c] : v)
+      for (auto& x : c)
+        if (in(x)) return true;
+    return false;
+  };
+  for (int f = 1; f < l.frames.size(); ++f)
+    if (l.frames.oriented(f) && in(l.frames.rotation_from_parent(f).second)) return true;
+  for (auto& e : l.pos_edges)
+    if (in_vec(e.v)) return true;
+  for (auto* defs : {&l.vel, &l.acc})
+    for (auto& [p, k] : *defs)
+      if (in_vec(k.v)) return true;
+  for (auto& ld : l.loads)
+    if (in_vec(ld.v)) return true;
+  for (auto& [k, x] : l.scalars)
+    if (x.assigned && in(x.value)) return true;
+  return in_vec(l.gravity);
+}
+
 // coordinates: motion variables with a kinematic equation, or second-order ones; speeds: the
 // motion variables the kinematic equations use
 void coordinates_and_speeds(Listing& l) {
@@ -54,6 +77,10 @@ void coordinates_and_speeds(Listing& l) {
       continue;
     }
     if (speeds.count(k)) continue;
+    if (!used(l, s)) {
+      l.warn(s.at, fmt::format("motion variable '{}' is used nowhere: not imported", s.name));
+      continue;
+    }
     if (s.primes < 2)
       l.warn(s.at, fmt::format("motion variable '{}' has no kinematic equation: imported as a coordinate with q' = u_{}",
                                s.name, s.name));
@@ -121,6 +148,7 @@ void derivative_variables(Listing& l) {
     const std::string k = l.dt_pending[i];
     Scalar& s = l.scalars.at(k);
     Scalar& d = l.scalars.at(lower(s.name + "_dt"));
+    if (d.assigned) continue;  // X' = ... as written
     if (!s.assigned) {
       if (s.kind == ScalarKind::specified)
         l.error(s.at, fmt::format("the derivative of the specified input '{}' is used: kanegen inputs have none", s.name));
@@ -297,14 +325,26 @@ void check_angular_velocities(Listing& l) {
                                "velocities and accelerations from the orientations (this one is not used)",
                                w.w ? "w" : "alf", l.frame_name(w.a), l.frame_name(w.b)));
   } catch (const AlgebraError& e) {
-    l.error(w.at, e.what());
+    l.error(w.at, fmt::format("{}; kanegen derives angular velocities from the orientations (SIMPROT), a frame "
+                              "known only by its angular velocity is not supported", e.what()));
   }
 }
 
 }  // namespace
 
+// a frame with W_A_N> = 0> and no SIMPROT keeps its orientation in N: aligned with N
+static void frames_at_rest(Listing& l) {
+  for (const auto& w : l.explicit_rates)
+    if (w.w && w.b == 0 && is_zero(w.v) && !l.frames.oriented(w.a)) {
+      l.frames.rotate(0, w.a, 2, 0);
+      l.note(w.at, fmt::format("'{}' does not turn in '{}' and has no SIMPROT: imported aligned with '{}'",
+                               l.frame_name(w.a), l.frame_name(0), l.frame_name(0)));
+    }
+}
+
 void resolve(Listing& l) {
   if (!l.has_newtonian) l.error({1, 1}, "the listing declares no NEWTONIAN frame");
+  frames_at_rest(l);
   coordinates_and_speeds(l);
   final_form(l);
   derivative_variables(l);

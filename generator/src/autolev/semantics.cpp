@@ -84,6 +84,10 @@ bool StatementReader::read(const Statement& s) {
   l_.here = {s.line, s.column};
   try {
     return statement(s);
+  } catch (const SkipStatement&) {
+    // an assignment left out: what uses its name later is left out too, or an error
+    if (s.tokens[0].kind == Token::name && s.tokens.size() > 2) l_.skipped.insert(lower(s.tokens[0].text));
+    return true;
   } catch (const AlgebraError& e) {
     l_.error({s.line, s.column}, e.what());  // what cannot be formed, at the statement
   }
@@ -236,7 +240,7 @@ void StatementReader::declaration(const std::string& head, const Statement& s) {
   Parser p(s, l_.path, 1);
   if (head == "mass") return mass(p);
   if (head == "inertia") return inertia(p);
-  if (head == "imaginary") l_.error(l_.here, "IMAGINARY: complex numbers are not supported");
+  if (head == "imaginary") l_.unsupported(l_.here, "IMAGINARY: complex numbers are not supported");
   if (one_of(head, {"constants", "constant", "variables", "variable", "motionvariables", "motionvariable", "specified"}))
     return scalars(head, p);
   frames_and_points(head, p);
@@ -591,7 +595,7 @@ bool degrees(const std::vector<Token>& unit) {
 
 // INPUT name = value [unit], name' = value, ...
 void StatementReader::input(Parser& p) {
-  static const std::set<std::string> settings = {"tinitial", "tfinal", "integstp", "printint", "abserr", "relerr"};
+  static const std::set<std::string> settings = {"tinitial", "tfinal", "integstp", "integstep", "printint", "abserr", "relerr"};
   do {
     Where w{p.peek().line, p.peek().column};
     std::string name = p.name("a name");
@@ -655,7 +659,7 @@ void StatementReader::encode(Parser& p) {
       for (auto& el : it->second) l_.outputs.push_back({el, w});
     } else if (l_.scalar(name)) {
       l_.outputs.push_back({name, w});
-    } else if (skipped_.count(lower(name))) {
+    } else if (l_.skipped.count(lower(name))) {
       continue;  // its statements were not imported (--permissive)
     } else {
       l_.error(w, fmt::format("ENCODE: '{}' is not a named quantity or matrix", name));
@@ -678,8 +682,6 @@ void StatementReader::assignment(const Statement& s, size_t eq) {
     if (head == "zero")
       l_.error(at(first), "ZERO[i] = ...: equations written by hand (constraints or extra equations) are not supported");
     l_.unsupported(at(first), fmt::format("'{}[...] = ...': matrix elements (such as a linearisation) are not supported", first.text));
-    skipped_.insert(lower(first.text));
-    return;
   }
   Expr rhs = rhs_p.expression();
   rhs_p.expect_end("the expression");
@@ -722,6 +724,15 @@ void StatementReader::scalar_assignment(const Token& nt, int primes, const std::
   Value v = ev_.value(rhs);
   if (v.is_vec) l_.error(w, fmt::format("'{}' is a scalar name but gets a vector (write '{}>')", name, name));
   Scalar* s = l_.scalar(name);
+  if (primes == 1 && s && (s->kind == ScalarKind::variable || s->kind == ScalarKind::specified) && op == "=") {
+    // STRETCH' = ...: the derivative of a named quantity, as written
+    ex d = l_.derivative_variable(lower(name));
+    Scalar& ds = l_.scalars.at(l_.by_symbol.at(d));
+    ds.value = v.s;
+    ds.assigned = true;
+    ds.assigned_at = w;
+    return;
+  }
   if (primes >= 1) {
     if (!s || s->kind != ScalarKind::motion) l_.error(w, fmt::format("{}' = ...: '{}' is not a motion variable", name, name));
     if (primes > 1 || op != "=") l_.error(w, fmt::format("only {}' = ... is supported for a kinematic equation", name));

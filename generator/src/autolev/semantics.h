@@ -51,7 +51,6 @@ class StatementReader {
   Listing& l_;
   Evaluator ev_;
   std::map<std::string, std::vector<std::string>> matrices_;  // name -> its element variables
-  std::set<std::string> skipped_;                              // names whose statements --permissive skipped
   int macro_depth_ = 0;
 };
 

@@ -316,6 +316,7 @@ void ModelWriter::outputs() {
   std::set<std::string> noted;
   for (auto& [nm, at] : l_.outputs) {
     Scalar* s = l_.scalar(nm);
+    if (!s && l_.skipped.count(lower(nm))) continue;  // left out (--permissive)
     if (!s) l_.error(at, fmt::format("OUTPUT '{}' is not a known quantity", nm));
     if (!s->assigned && noted.insert(lower(nm)).second)
       l_.note(at, fmt::format("output '{}' is a coordinate, speed, parameter or input (not an output)", nm));
@@ -335,7 +336,7 @@ void ModelWriter::unused_inputs() {
     else if (s && s->kind == ScalarKind::specified)
       l_.warn(v.at, fmt::format("INPUT '{}': a specified input takes its value when the model runs: ignored", s->name));
     else if (s) l_.warn(v.at, fmt::format("INPUT '{}' is not used", s->name));
-    else l_.error(v.at, fmt::format("INPUT '{}': '{}' is not declared", k, k));
+    else l_.warn(v.at, fmt::format("INPUT '{}' names nothing the listing declares: ignored", k));
   }
 }
 

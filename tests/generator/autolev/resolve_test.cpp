@@ -69,10 +69,13 @@ TEST(AutolevResolve, MoreSpeedsThanCoordinatesIsAnError) {
 }
 
 TEST(AutolevResolve, SecondOrderVariablesHaveTheirOwnSpeeds) {
-  auto l = resolved("newtonian n\nmotionvariables' x'', y''\n");
+  auto l = resolved("newtonian n\npoints p\nmotionvariables' x'', y'', z''\np_no_p> = x*n1> + y*n2>\n");
   EXPECT_EQ(l->speed_of.at("x"), "u_x");
   EXPECT_TRUE(l->fin(l->scalar("x")->d2).is_equal(l->implicit_dot.at("x")));
-  EXPECT_TRUE(l->warnings.empty());
+  // z is used nowhere: left out, with a warning
+  EXPECT_EQ(l->order, (std::vector<std::string>{"x", "y"}));
+  ASSERT_EQ(l->warnings.size(), 1u);
+  EXPECT_NE(l->warnings[0].what.find("'z' is used nowhere"), std::string::npos);
 }
 
 // a slider: V2PTS over a distance that changes with q2 ignores its rate
@@ -86,6 +89,7 @@ simprot(n, a, 3, q1)
 v_o_n> = 0>
 p_o_p> = %s*a1>
 v2pts(n, a, o, p)
+x = q2
 )";
 
 TEST(AutolevResolve, TwoPointVelocityOverAVaryingDistanceIsKeptAsWritten) {
@@ -119,6 +123,30 @@ TEST(AutolevResolve, NoNewtonianFrame) {
     FAIL() << "no error";
   } catch (const ModelError& e) {
     EXPECT_EQ(e.where().str(), "r.al:1:1");
+  }
+}
+
+}  // namespace
+}  // namespace kanegen::gen::autolev
+
+namespace kanegen::gen::autolev {
+namespace {
+
+TEST(AutolevResolve, AFrameAtRestWithoutSimprotIsAlignedWithN) {
+  auto l = resolved("newtonian n\nbodies a\nw_a_n> = 0>\n");
+  EXPECT_TRUE(l->frames.oriented(1));
+  EXPECT_TRUE(l->frames.rotation_from_parent(1).second.is_zero());
+  ASSERT_EQ(l->notes.size(), 1u);
+  EXPECT_EQ(l->notes[0].at.line, 3);
+}
+
+TEST(AutolevResolve, AFrameKnownOnlyByItsAngularVelocityIsRefused) {
+  try {
+    resolved("newtonian n\nbodies a\nmotionvariables' w'\nw_a_n> = w*a3>\n");
+    FAIL() << "no error";
+  } catch (const ModelError& e) {
+    EXPECT_EQ(e.where().str(), "r.al:4:1");
+    EXPECT_NE(e.what_only().find("known only by its angular velocity"), std::string::npos) << e.what();
   }
 }
 

@@ -201,3 +201,27 @@ TEST(AutolevSemantics, MacroFilesAreExpandedAtTheCall) {
 
 }  // namespace
 }  // namespace kanegen::gen::autolev
+
+namespace kanegen::gen::autolev {
+namespace {
+
+TEST(AutolevSemantics, PermissiveLeavesOutAssignmentsAndWhatUsesThem) {
+  const std::string text = kPendulum + "e = nicheck()\nf = 2*e\noutput e\nx = 2*l\n";
+  expect_error(text, "s.al:7:5", "function 'nicheck' is not supported");
+  auto l = read(text, true);
+  ASSERT_EQ(l->warnings.size(), 2u);  // e, and f which uses it
+  EXPECT_EQ(l->warnings[1].at.line, 8);
+  EXPECT_TRUE(l->skipped.count("e") && l->skipped.count("f"));
+  EXPECT_FALSE(l->scalar("f"));
+  EXPECT_TRUE(l->scalar("x")->assigned);
+}
+
+TEST(AutolevSemantics, TheDerivativeOfANamedQuantityAsWritten) {
+  auto l = read(kPendulum + "specified s'\ns = l*q\ns' = 3*u\n");
+  const Scalar* d = l->scalar("s_dt");
+  ASSERT_TRUE(d && d->assigned);
+  EXPECT_TRUE(d->value.is_equal(3 * l->scalar("u")->sym));
+}
+
+}  // namespace
+}  // namespace kanegen::gen::autolev
