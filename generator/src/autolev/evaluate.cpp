@@ -163,11 +163,11 @@ Vec Evaluator::vector_named(const Expr& e) {
   if (parts.size() >= 3) {
     std::string kind = lower(parts[0]);
     if (kind == "p") {
-      auto [a, b] = two_places(parts, true, e);
+      auto [a, b] = two_places(name, true, at(e));
       return l_.position(a, b, at(e));
     }
     if (kind == "v" || kind == "a") {
-      auto [p, f] = two_places(parts, false, e);
+      auto [p, f] = two_places(name, false, at(e));
       if (f != 0) l_.error(at(e), fmt::format("'{}>': only velocities in the newtonian frame are supported", name));
       auto& defs = kind == "v" ? l_.vel : l_.acc;
       auto it = defs.find(p);
@@ -175,7 +175,7 @@ Vec Evaluator::vector_named(const Expr& e) {
       return it->second.v;
     }
     if (kind == "w" || kind == "alf") {
-      auto [a, b] = two_frames(parts, e);
+      auto [a, b] = two_frames(name, at(e));
       for (int f : {a, b})
         if (!l_.frames.oriented(f))
           l_.error(at(e), fmt::format("'{}>': '{}' has no orientation; kanegen derives angular velocities from the "
@@ -188,29 +188,37 @@ Vec Evaluator::vector_named(const Expr& e) {
   l_.error(at(e), fmt::format("'{}>' is not a known vector", name));
 }
 
-// X_Y of p_X_Y (points) or v_X_N (point, frame), trying every split of the underscores
-std::pair<int, int> Evaluator::two_places(const std::vector<std::string>& parts, bool points, const Expr& e) {
+namespace {
+// the ways to read the names after the kind in p_A_B: (A, B) at each underscore
+std::vector<std::pair<std::string, std::string>> name_pairs(const std::string& vector) {
+  auto parts = split_name(vector);
+  std::vector<std::pair<std::string, std::string>> out;
   for (size_t cut = 2; cut < parts.size(); ++cut) {
     std::string a, b;
     for (size_t k = 1; k < parts.size(); ++k) (k < cut ? a : b) += (k == 1 || k == cut ? "" : "_") + parts[k];
-    if (!l_.is_point_name(a)) continue;
-    if (points && l_.is_point_name(b)) return {l_.point_of(a, at(e)), l_.point_of(b, at(e))};
-    Place* pb = l_.place(b);
-    if (!points && pb && pb->frame >= 0) return {l_.point_of(a, at(e)), pb->frame};
+    out.push_back({a, b});
   }
-  l_.error(at(e), fmt::format("'{}>': {} not declared", e.text,
-                              points ? "its two points are" : "its point and frame are"));
+  return out;
+}
+}  // namespace
+
+std::pair<int, int> Evaluator::two_places(const std::string& vector, bool points, Where w) {
+  for (auto& [a, b] : name_pairs(vector)) {
+    if (!l_.is_point_name(a)) continue;
+    if (points && l_.is_point_name(b)) return {l_.point_of(a, w), l_.point_of(b, w)};
+    Place* pb = l_.place(b);
+    if (!points && pb && pb->frame >= 0) return {l_.point_of(a, w), pb->frame};
+  }
+  l_.error(w, fmt::format("'{}>': {} not declared", vector, points ? "its two points are" : "its point and frame are"));
 }
 
-std::pair<int, int> Evaluator::two_frames(const std::vector<std::string>& parts, const Expr& e) {
-  for (size_t cut = 2; cut < parts.size(); ++cut) {
-    std::string a, b;
-    for (size_t k = 1; k < parts.size(); ++k) (k < cut ? a : b) += (k == 1 || k == cut ? "" : "_") + parts[k];
+std::pair<int, int> Evaluator::two_frames(const std::string& vector, Where w) {
+  for (auto& [a, b] : name_pairs(vector)) {
     Place* pa = l_.place(a);
     Place* pb = l_.place(b);
     if (pa && pb && pa->frame >= 0 && pb->frame >= 0) return {pa->frame, pb->frame};
   }
-  l_.error(at(e), fmt::format("'{}>': its two frames are not declared", e.text));
+  l_.error(w, fmt::format("'{}>': its two frames are not declared", vector));
 }
 
 // ---- functions -----------------------------------------------------------------------------------

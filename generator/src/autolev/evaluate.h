@@ -23,6 +23,10 @@ class Evaluator {
   Vec vector(const Expr& e, const char* what = "a vector");
   // a name given as an argument (a frame, point or body)
   std::string name(const Expr& e, const char* what);
+  // the two places in p_A_B> (points) or v_P_N> (a point and a frame), and in w_A_B> (frames),
+  // trying every split at the underscores
+  std::pair<int, int> two_places(const std::string& vector, bool points, Where at);
+  std::pair<int, int> two_frames(const std::string& vector, Where at);
 
  private:
   Value evaluate(const Expr& e);
@@ -32,8 +36,6 @@ class Evaluator {
   Value call(const Expr& e);
   Value kinematic_call(const std::string& f, const Expr& e);
   Value mechanics_call(const std::string& f, const Expr& e);
-  std::pair<int, int> two_places(const std::vector<std::string>& parts, bool points, const Expr& e);
-  std::pair<int, int> two_frames(const std::vector<std::string>& parts, const Expr& e);
   void arity(const Expr& e, size_t lo, size_t hi);
   Where at(const Expr& e) const { return {e.line, e.column}; }
 

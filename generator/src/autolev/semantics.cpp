@@ -765,92 +765,63 @@ void StatementReader::scalar_assignment(const Token& nt, int primes, const std::
   if (s->value.has(s->sym)) l_.error(w, fmt::format("'{}' is defined in terms of itself", name));
 }
 
+// P_A_B>, V_P_N>, A_P_N>, W_A_B>, ALF_A_B>, FORCE_P>, TORQUE_B>, or a named vector
 void StatementReader::vector_assignment(const Token& nt, const std::string& op, const Expr& rhs) {
   const std::string& name = nt.text;
   Where w = at(nt);
   Vec val = ev_.vector(rhs, fmt::format("a vector for '{}>'", name).c_str());
   auto parts = split_name(name);
   std::string kind = lower(parts[0]);
-  bool plain = op == "=" || op == ":=";
-  auto no_update = [&]() {
-    if (!plain) l_.error(w, fmt::format("'{}> {} ...' is not supported (only '=')", name, op));
-  };
-  if (parts.size() >= 3 && kind == "p") {
-    no_update();
-    Expr e;
-    e.kind = Expr::vector;
-    e.text = name;
-    e.line = nt.line;
-    e.column = nt.column;
-    std::string a_name, b_name;
-    // the two points, each declared, a frame origin or a mass centre
-    for (size_t cut = 2; cut < parts.size() && a_name.empty(); ++cut) {
-      std::string a, b;
-      for (size_t k = 1; k < parts.size(); ++k) (k < cut ? a : b) += (k == 1 || k == cut ? "" : "_") + parts[k];
-      if (l_.is_point_name(a) && l_.is_point_name(b)) a_name = a, b_name = b;
-    }
-    if (a_name.empty()) l_.error(w, fmt::format("'{}>': its two points are not declared", name));
-    int a = l_.point_of(a_name, w), b = l_.point_of(b_name, w);
-    if (a == b) l_.error(w, fmt::format("'{}>': the position of a point from itself", name));
-    if (rhs.kind == Expr::call && lower(rhs.text) == "cm") l_.points[b].from_cm = true;
-    l_.pos_edges.push_back({a, b, val});
-    return;
-  }
-  if (parts.size() >= 3 && (kind == "v" || kind == "a")) {
-    no_update();
-    int p = -1, f = -1;
-    for (size_t cut = 2; cut < parts.size() && p < 0; ++cut) {
-      std::string a, b;
-      for (size_t k = 1; k < parts.size(); ++k) (k < cut ? a : b) += (k == 1 || k == cut ? "" : "_") + parts[k];
-      Place* pb = l_.place(b);
-      if (l_.is_point_name(a) && pb && pb->frame >= 0) p = l_.point_of(a, w), f = pb->frame;
-    }
-    if (p < 0) l_.error(w, fmt::format("'{}>': its point and frame are not declared", name));
-    if (f != 0) l_.error(w, fmt::format("'{}>': only velocities in the newtonian frame are supported", name));
-    if (kind == "v" && val.empty() && l_.root < 0) l_.root = p;
-    auto& defs = kind == "v" ? l_.vel : l_.acc;
-    if (defs.count(p) && defs[p].how != "the newtonian origin")
-      l_.warn(w, fmt::format("the {} of '{}' is defined again (first at line {}); the last one is used",
-                             kind == "v" ? "velocity" : "acceleration", l_.points[p].name, defs[p].at.line));
-    defs[p] = KinDef{val, w, "explicit", -1};
-    return;
-  }
-  if (parts.size() >= 3 && (kind == "w" || kind == "alf")) {
-    no_update();
-    int a = -1, b = -1;
-    for (size_t cut = 2; cut < parts.size() && a < 0; ++cut) {
-      std::string x, y;
-      for (size_t k = 1; k < parts.size(); ++k) (k < cut ? x : y) += (k == 1 || k == cut ? "" : "_") + parts[k];
-      Place* px = l_.place(x);
-      Place* py = l_.place(y);
-      if (px && py && px->frame >= 0 && py->frame >= 0) a = px->frame, b = py->frame;
-    }
-    if (a < 0) l_.error(w, fmt::format("'{}>': its two frames are not declared", name));
+  bool kinematic = parts.size() >= 3 && one_of(kind, {"p", "v", "a", "w", "alf"});
+  if (kinematic && op != "=" && op != ":=") l_.error(w, fmt::format("'{}> {} ...' is not supported (only '=')", name, op));
+  if (kinematic && kind == "p") return position_assignment(name, w, val, rhs);
+  if (kinematic && (kind == "v" || kind == "a")) return motion_assignment(name, kind == "v", w, val);
+  if (kinematic) {
+    auto [a, b] = ev_.two_frames(name, w);
     l_.explicit_rates.push_back({kind == "w", a, b, val, w});
     return;
   }
-  if (parts.size() == 2 && (kind == "force" || kind == "torque")) {
-    bool torque = kind == "torque";
-    if (op != "=" && op != "+=" && op != ":=") l_.error(w, fmt::format("'{}> {} ...' is not supported", name, op));
-    int on = torque ? l_.frame_of(parts[1], w) : l_.point_of(parts[1], w);
-    if (op != "+=") {
-      // '=' replaces what earlier FORCE_P> statements set
-      l_.loads.erase(std::remove_if(l_.loads.begin(), l_.loads.end(),
-                                    [&](const Load& ld) { return ld.torque == torque && ld.on == on && ld.reaction == -2; }),
-                     l_.loads.end());
-    }
-    l_.loads.push_back({torque, on, -2, val, w, fmt::format("{}> {} ...", name, op)});
-    return;
-  }
+  if (parts.size() == 2 && (kind == "force" || kind == "torque")) return load_assignment(parts[1], kind == "torque", op, w, val);
   std::string k = lower(name);
-  if (!plain) {
+  if (op == "+=" || op == "-=") {
     auto it = l_.named_vectors.find(k);
     if (it == l_.named_vectors.end()) l_.error(w, fmt::format("'{}>' {} ...: '{}>' has no value yet", name, op, name));
-    if (op == "+=") val = add(it->second, val);
-    else if (op == "-=") val = subtract(it->second, val);
-    else l_.error(w, fmt::format("'{}> {} ...' is not supported", name, op));
+    val = op == "+=" ? add(it->second, val) : subtract(it->second, val);
+  } else if (op != "=" && op != ":=") {
+    l_.error(w, fmt::format("'{}> {} ...' is not supported", name, op));
   }
   l_.named_vectors[k] = val;
+}
+
+void StatementReader::position_assignment(const std::string& name, Where w, const Vec& val, const Expr& rhs) {
+  auto [a, b] = ev_.two_places(name, true, w);
+  if (a == b) l_.error(w, fmt::format("'{}>': the position of a point from itself", name));
+  if (rhs.kind == Expr::call && lower(rhs.text) == "cm") l_.points[b].from_cm = true;
+  l_.pos_edges.push_back({a, b, val});
+}
+
+void StatementReader::motion_assignment(const std::string& name, bool velocity, Where w, const Vec& val) {
+  auto [p, f] = ev_.two_places(name, false, w);
+  if (f != 0) l_.error(w, fmt::format("'{}>': only velocities in the newtonian frame are supported", name));
+  if (velocity && val.empty() && l_.root < 0) l_.root = p;
+  auto& defs = velocity ? l_.vel : l_.acc;
+  if (defs.count(p) && defs[p].how != "the newtonian origin")
+    l_.warn(w, fmt::format("the {} of '{}' is defined again (first at line {}); the last one is used",
+                           velocity ? "velocity" : "acceleration", l_.points[p].name, defs[p].at.line));
+  defs[p] = KinDef{val, w, "explicit", -1};
+}
+
+// FORCE_P> = / += F>, TORQUE_B> = / += T>; '=' replaces what earlier such statements set
+void StatementReader::load_assignment(const std::string& on_name, bool torque, const std::string& op, Where w,
+                                      const Vec& val) {
+  if (op != "=" && op != "+=" && op != ":=")
+    l_.error(w, fmt::format("'{}_{}> {} ...' is not supported", torque ? "torque" : "force", on_name, op));
+  int on = torque ? l_.frame_of(on_name, w) : l_.point_of(on_name, w);
+  if (op != "+=")
+    l_.loads.erase(std::remove_if(l_.loads.begin(), l_.loads.end(),
+                                  [&](const Load& ld) { return ld.torque == torque && ld.on == on && ld.reaction == -2; }),
+                   l_.loads.end());
+  l_.loads.push_back({torque, on, -2, val, w, fmt::format("{}_{}> {} ...", torque ? "torque" : "force", on_name, op)});
 }
 
 }  // namespace kanegen::gen::autolev

@@ -39,6 +39,9 @@ class StatementReader {
   void assignment(const Statement& s, size_t eq);
   void scalar_assignment(const Token& name, int primes, const std::string& op, const Expr& rhs);
   void vector_assignment(const Token& name, const std::string& op, const Expr& rhs);
+  void position_assignment(const std::string& name, Where w, const Vec& val, const Expr& rhs);
+  void motion_assignment(const std::string& name, bool velocity, Where w, const Vec& val);
+  void load_assignment(const std::string& on, bool torque, const std::string& op, Where w, const Vec& val);
   void matrix_assignment(const Token& name, const Expr& rhs);
   void zero_assignment(const Statement& s, const std::string& op, const Expr& rhs);
   void unknown_command(const Statement& s);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstdio>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -77,6 +78,13 @@ TEST(AutolevFuzz, MutatedListingsImportOrStopWithALocatedError) {
       auto t0 = std::chrono::steady_clock::now();
       try {
         AutolevImport im = import_autolev_from_string(text, "fuzz.al");
+        // every warning names a line and column of the listing
+        for (const auto& w : im.warnings) {
+          int line = 0, column = 0;
+          EXPECT_EQ(std::sscanf(w.c_str(), "fuzz.al:%d:%d:", &line, &column), 2) << w;
+          EXPECT_GE(line, 1) << w;
+          EXPECT_GE(column, 1) << w;
+        }
         imported_model_spec(im);
         ++imported;
       } catch (const ModelError& e) {

@@ -8,6 +8,7 @@
 
 #include "kanegen/gen/autolev.h"
 #include "kanegen/gen/pipeline.h"
+#include "located_error.h"
 #include "numeric_eval.h"
 
 namespace kanegen::gen {
@@ -168,20 +169,17 @@ TEST(AutolevImport, AnErrorCarriesTheWarningsBeforeIt) {
 }
 
 TEST(AutolevImport, AnInvalidImportedModelIsReportedInTheListing) {
-  // a body whose mass centre is never placed is caught by the writer; a model the validator
-  // refuses is reported at the listing's line the element comes from, not in a file the user
-  // does not have
+  // coordinates that move nothing import, but the model validator refuses them: the error is at
+  // the coordinate's declaration in the listing, not in a file the user does not have
   AutolevImport im = import_autolev_from_string(
-      "newtonian n\nbodies a\nconstants m, l\nmotionvariables' q', u'\nq' = u\nsimprot(n, a, 3, q)\n"
-      "points o\nv_o_n> = 0>\np_o_ao> = l*a1>\nmass a = m\ninertia a, 0, 0, -m\n",
-      "bad.al");
-  try {
-    imported_model_spec(im);
-  } catch (const ModelError& e) {
-    EXPECT_EQ(e.where().file, "bad.al") << e.what();
-    EXPECT_GE(e.where().line, 1) << e.what();
-    EXPECT_EQ(std::string(e.what()).find("(imported)"), std::string::npos) << e.what();
-  }
+      "newtonian n\nvariables q{2}'\nmotionvariables' u{2}'\nq1' = u1 + u2\nq2' = u1\n", "bad.al");
+  testing::expect_located_error([&] { imported_model_spec(im); }, "bad.al:2:11",
+                                "the imported model is not valid: coordinate 'q1' is not used");
+}
+
+TEST(AutolevImport, GravityWithoutItsClosingParenthesis) {
+  testing::expect_located_error([] { import_autolev_from_string("newtonian n\nconstants g\nGravity(-g*n2>\n", "g.al"); },
+                                "g.al:3:15", "expected ')' after the gravity vector, found the end of the statement");
 }
 
 // the thesis listing: V2PTS over varying distances found and kept; the import is a valid model

@@ -2,7 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "autolev/lexer.h"
-#include "kanegen/gen/spec.h"
+#include "located_error.h"
 
 namespace kanegen::gen::autolev {
 namespace {
@@ -45,20 +45,8 @@ TEST(AutolevLexer, NumbersNamesAndCompoundOperators) {
 }
 
 TEST(AutolevLexer, AnUnknownCharacterIsAnErrorAtItsColumn) {
-  try {
-    read_statements("newtonian n\ny#1# = 3\n", "m.al");
-    FAIL() << "no error";
-  } catch (const ModelError& e) {
-    EXPECT_EQ(e.where().str(), "m.al:2:2");
-    EXPECT_NE(e.what_only().find("'#'"), std::string::npos);
-  }
-  try {
-    read_statements(std::string("a = \x01"), "m.al");
-    FAIL() << "no error";
-  } catch (const ModelError& e) {
-    EXPECT_EQ(e.where().str(), "m.al:1:5");
-    EXPECT_NE(e.what_only().find("byte 0x01"), std::string::npos) << e.what();
-  }
+  testing::expect_located_error([] { read_statements("newtonian n\ny#1# = 3\n", "m.al"); }, "m.al:2:2", "'#'");
+  testing::expect_located_error([] { read_statements(std::string("a = \x01"), "m.al"); }, "m.al:1:5", "byte 0x01");
 }
 
 }  // namespace

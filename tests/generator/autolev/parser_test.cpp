@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "autolev/parser.h"
-#include "kanegen/gen/spec.h"
+#include "located_error.h"
 
 namespace kanegen::gen::autolev {
 namespace {
@@ -64,13 +64,7 @@ TEST(AutolevParser, DeclaredNames) {
 }
 
 void expect_error(const std::string& text, const std::string& where, const std::string& what) {
-  try {
-    parsed(text);
-    FAIL() << "no error for " << text;
-  } catch (const ModelError& e) {
-    EXPECT_EQ(e.where().str(), where) << e.what();
-    EXPECT_NE(e.what_only().find(what), std::string::npos) << e.what();
-  }
+  testing::expect_located_error([&] { parsed(text); }, where, what);
 }
 
 TEST(AutolevParser, SyntaxErrorsAreLocated) {

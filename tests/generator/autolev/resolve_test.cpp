@@ -6,6 +6,7 @@
 
 #include "autolev/resolve.h"
 #include "autolev/semantics.h"
+#include "located_error.h"
 
 namespace kanegen::gen::autolev {
 namespace {
@@ -59,13 +60,8 @@ TEST(AutolevResolve, AnExactSpeedIsPairedFirst) {
 }
 
 TEST(AutolevResolve, MoreSpeedsThanCoordinatesIsAnError) {
-  try {
-    resolved("newtonian n\nvariables q'\nmotionvariables' u{2}'\nq' = u1 + u2\n");
-    FAIL() << "no error";
-  } catch (const ModelError& e) {
-    EXPECT_EQ(e.where().str(), "r.al:3:18");
-    EXPECT_NE(e.what_only().find("more speeds than coordinates"), std::string::npos) << e.what();
-  }
+  testing::expect_located_error([] { resolved("newtonian n\nvariables q'\nmotionvariables' u{2}'\nq' = u1 + u2\n"); },
+                                "r.al:3:18", "more speeds than coordinates");
 }
 
 TEST(AutolevResolve, SecondOrderVariablesHaveTheirOwnSpeeds) {
@@ -118,12 +114,7 @@ TEST(AutolevResolve, DerivativesOfNamedQuantities) {
 }
 
 TEST(AutolevResolve, NoNewtonianFrame) {
-  try {
-    resolved("constants a\n");
-    FAIL() << "no error";
-  } catch (const ModelError& e) {
-    EXPECT_EQ(e.where().str(), "r.al:1:1");
-  }
+  testing::expect_located_error([] { resolved("constants a\n"); }, "r.al:1:1", "no NEWTONIAN frame");
 }
 
 }  // namespace
@@ -141,13 +132,8 @@ TEST(AutolevResolve, AFrameAtRestWithoutSimprotIsAlignedWithN) {
 }
 
 TEST(AutolevResolve, AFrameKnownOnlyByItsAngularVelocityIsRefused) {
-  try {
-    resolved("newtonian n\nbodies a\nmotionvariables' w'\nw_a_n> = w*a3>\n");
-    FAIL() << "no error";
-  } catch (const ModelError& e) {
-    EXPECT_EQ(e.where().str(), "r.al:4:1");
-    EXPECT_NE(e.what_only().find("known only by its angular velocity"), std::string::npos) << e.what();
-  }
+  testing::expect_located_error([] { resolved("newtonian n\nbodies a\nmotionvariables' w'\nw_a_n> = w*a3>\n"); },
+                                "r.al:4:1", "known only by its angular velocity");
 }
 
 }  // namespace

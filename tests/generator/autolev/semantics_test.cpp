@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "autolev/semantics.h"
+#include "located_error.h"
 
 namespace kanegen::gen::autolev {
 namespace {
@@ -22,13 +23,7 @@ std::unique_ptr<Listing> read(const std::string& text, bool permissive = false) 
 double number(const ex& e) { return GiNaC::ex_to<GiNaC::numeric>(e.evalf()).to_double(); }
 
 void expect_error(const std::string& text, const std::string& where, const std::string& what, bool permissive = false) {
-  try {
-    read(text, permissive);
-    FAIL() << "no error for\n" << text;
-  } catch (const ModelError& e) {
-    EXPECT_EQ(e.where().str(), where) << e.what();
-    EXPECT_NE(e.what_only().find(what), std::string::npos) << e.what();
-  }
+  testing::expect_located_error([&] { read(text, permissive); }, where, what);
 }
 
 const std::string kPendulum = "newtonian n\nbodies a\nconstants l\nmotionvariables' q', u'\nq' = u\nsimprot(n, a, 3, q)\n";
@@ -109,9 +104,9 @@ TEST(AutolevSemantics, MatricesAreNamedElements) {
 }
 
 TEST(AutolevSemantics, KaneAndSolveAreNotes) {
-  auto l = read(kPendulum + "zero = fr() + frstar()\nzero := arrange(zero, 1, l)\nsolve(zero, u')\nkane()\n");
+  auto l = read(kPendulum + "zero = fr() + frstar()\nzero := -arrange(zero, 1, l)\nsolve(zero, u')\nkane()\n");
   EXPECT_EQ(l->zero_at.line, 7);
-  EXPECT_TRUE(l->warnings.empty());
+  EXPECT_TRUE(l->warnings.empty());  // a rearrangement is not a constraint
   EXPECT_EQ(l->notes.size(), 3u);
 }
 

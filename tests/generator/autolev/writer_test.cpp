@@ -8,6 +8,7 @@
 #include "autolev/resolve.h"
 #include "autolev/semantics.h"
 #include "autolev/writer.h"
+#include "located_error.h"
 
 namespace kanegen::gen::autolev {
 namespace {
@@ -81,14 +82,12 @@ TEST(AutolevWriter, AccelerationDependentQuantitiesAreOutputs) {
 }
 
 TEST(AutolevWriter, AMassCentreNeverPlacedIsAnErrorAtTheBody) {
-  try {
-    written("newtonian n\nbodies a\npoints o\nv_o_n> = 0>\nmotionvariables' q', u'\nq' = u\nsimprot(n, a, 3, q)\n"
-            "mass a = 1\n");
-    FAIL() << "no error";
-  } catch (const ModelError& e) {
-    EXPECT_EQ(e.where().str(), "w.al:2:8");
-    EXPECT_NE(e.what_only().find("'ao' of body 'a' is never placed"), std::string::npos) << e.what();
-  }
+  testing::expect_located_error(
+      [] {
+        written("newtonian n\nbodies a\npoints o\nv_o_n> = 0>\nmotionvariables' q', u'\nq' = u\nsimprot(n, a, 3, q)\n"
+                "mass a = 1\n");
+      },
+      "w.al:2:8", "'ao' of body 'a' is never placed");
 }
 
 }  // namespace
