@@ -56,55 +56,31 @@ bool used(Listing& l, const Scalar& s) {
   return in_vec(l.gravity);
 }
 
-// coordinates: motion variables with a kinematic equation, or second-order ones; speeds: the
-// motion variables the kinematic equations use
-void coordinates_and_speeds(Listing& l) {
-  std::set<std::string> speeds;
-  for (auto& k : l.kinematic) {
-    Scalar& q = l.scalars.at(k.var);
-    if (l.coordinate.count(k.var)) l.warn(k.at, fmt::format("a second kinematic equation for '{}': the last one is used", q.name));
-    l.coordinate[k.var] = k.rhs;
-  }
-  // the speeds: the motion variables in the kinematic equations that are not coordinates
-  for (auto& k : l.kinematic)
-    for (auto& s : speeds_in(l, k.rhs))
-      if (!l.coordinate.count(s)) speeds.insert(s);
-  std::vector<std::string> motion = motion_in_declaration_order(l);
-  for (auto& k : motion) {
-    Scalar& s = l.scalars.at(k);
-    if (l.coordinate.count(k)) {
-      l.order.push_back(k);
-      continue;
-    }
-    if (speeds.count(k)) continue;
-    if (!used(l, s)) {
-      l.warn(s.at, fmt::format("motion variable '{}' is used nowhere: not imported", s.name));
-      continue;
-    }
-    if (s.primes < 2)
-      l.warn(s.at, fmt::format("motion variable '{}' has no kinematic equation: imported as a coordinate with q' = u_{}",
-                               s.name, s.name));
-    // a second-order variable: its own speed u_X
-    realsymbol u("u_" + s.name);
-    l.implicit_speed[k] = u;
-    l.implicit_dot.emplace(k, realsymbol(u.get_name() + "_dot"));
-    l.coordinate[k] = u;
-    l.speed_of[k] = u.get_name();
-    l.order.push_back(k);
-  }
-  // pair each coordinate with a speed: q' = u exactly first, the rest in declaration order
-  std::vector<std::string> free_speeds, unpaired;
-  std::set<std::string> used;
-  for (auto& k : l.order) {
-    if (l.speed_of.count(k)) continue;
+// a coordinate without a kinematic equation (a second-order variable): its own speed u_X
+void implicit_coordinate(Listing& l, const std::string& k) {
+  Scalar& s = l.scalars.at(k);
+  if (s.primes < 2)
+    l.warn(s.at, fmt::format("motion variable '{}' has no kinematic equation: imported as a coordinate with q' = u_{}",
+                             s.name, s.name));
+  realsymbol u("u_" + s.name);
+  l.implicit_speed[k] = u;
+  l.implicit_dot.emplace(k, realsymbol(u.get_name() + "_dot"));
+  l.coordinate[k] = u;
+  l.speed_of[k] = u.get_name();
+}
+
+// each coordinate with a speed of its own: q' = u exactly first, the rest in declaration order
+void pair_speeds(Listing& l, const std::set<std::string>& speeds) {
+  std::set<std::string> taken;
+  for (auto& k : l.order)
     for (auto& s : speeds)
-      if (l.coordinate[k].is_equal(l.scalars.at(s).sym)) {
+      if (!l.speed_of.count(k) && l.coordinate[k].is_equal(l.scalars.at(s).sym)) {
         l.speed_of[k] = l.scalars.at(s).name;
-        used.insert(s);
+        taken.insert(s);
       }
-  }
-  for (auto& k : motion)
-    if (speeds.count(k) && !used.count(k)) free_speeds.push_back(k);
+  std::vector<std::string> free_speeds, unpaired;
+  for (auto& k : motion_in_declaration_order(l))
+    if (speeds.count(k) && !taken.count(k)) free_speeds.push_back(k);
   for (auto& k : l.order)
     if (!l.speed_of.count(k)) unpaired.push_back(k);
   for (size_t i = 0; i < unpaired.size(); ++i) {
@@ -114,10 +90,8 @@ void coordinates_and_speeds(Listing& l) {
       if (kin.var == unpaired[i]) at = kin.at;
     bool has_speed = false;
     for (auto& sp : speeds_in(l, l.coordinate[unpaired[i]])) has_speed = has_speed || speeds.count(sp);
-    if (!has_speed)
-      l.error(at, fmt::format("the kinematic equation of '{}' has no speed", q.name));
-    if (i >= free_speeds.size())
-      l.error(at, fmt::format("more coordinates than speeds: '{}' has no speed of its own", q.name));
+    if (!has_speed) l.error(at, fmt::format("the kinematic equation of '{}' has no speed", q.name));
+    if (i >= free_speeds.size()) l.error(at, fmt::format("more coordinates than speeds: '{}' has no speed of its own", q.name));
     l.speed_of[unpaired[i]] = l.scalars.at(free_speeds[i]).name;
   }
   if (free_speeds.size() > unpaired.size()) {
@@ -125,6 +99,31 @@ void coordinates_and_speeds(Listing& l) {
     l.error(u.at, fmt::format("more speeds than coordinates: '{}' is in the kinematic equations but no coordinate "
                               "is left for it (constraints are not supported)", u.name));
   }
+}
+
+// coordinates: motion variables with a kinematic equation, or second-order ones; speeds: the
+// motion variables the kinematic equations use that are not coordinates
+void coordinates_and_speeds(Listing& l) {
+  for (auto& k : l.kinematic) {
+    if (l.coordinate.count(k.var))
+      l.warn(k.at, fmt::format("a second kinematic equation for '{}': the last one is used", l.scalars.at(k.var).name));
+    l.coordinate[k.var] = k.rhs;
+  }
+  std::set<std::string> speeds;
+  for (auto& k : l.kinematic)
+    for (auto& s : speeds_in(l, k.rhs))
+      if (!l.coordinate.count(s)) speeds.insert(s);
+  for (auto& k : motion_in_declaration_order(l)) {
+    if (l.coordinate.count(k)) {
+      l.order.push_back(k);
+    } else if (!speeds.count(k) && !used(l, l.scalars.at(k))) {
+      l.warn(l.scalars.at(k).at, fmt::format("motion variable '{}' is used nowhere: not imported", l.scalars.at(k).name));
+    } else if (!speeds.count(k)) {
+      implicit_coordinate(l, k);
+      l.order.push_back(k);
+    }
+  }
+  pair_speeds(l, speeds);
 }
 
 // q' -> G(q, u), q'' -> dG/dt, u' -> <u>_dot

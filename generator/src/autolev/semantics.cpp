@@ -157,23 +157,34 @@ bool StatementReader::command(const std::string& head, const Statement& s) {
   return true;
 }
 
-// NAME(a, b): the macro file NAME.a next to the listing, with #1#, #2# replaced by the arguments.
-// Its statements are placed at the call; an error in one names the macro file's line.
-bool StatementReader::macro(const Statement& s) {
-  if (!s.tokens[1].is("(")) return false;
-  std::string dir = l_.path.substr(0, l_.path.find_last_of('/') + 1);
-  const std::string& name = s.tokens[0].text;
-  std::string file;
-  for (const std::string& candidate : {dir + name + ".a", dir + lower(name) + ".a", dir + name + ".A"}) {
-    std::ifstream test(candidate);
-    if (test) {
-      file = candidate;
-      break;
-    }
+namespace {
+
+// NAME.a next to the listing, or "" when there is none
+std::string macro_file(const std::string& listing, const std::string& name) {
+  std::string dir = listing.substr(0, listing.find_last_of('/') + 1);
+  for (const std::string& candidate : {dir + name + ".a", dir + lower(name) + ".a", dir + name + ".A"})
+    if (std::ifstream(candidate)) return candidate;
+  return "";
+}
+
+// the macro file's text with #1#, #2#, ... replaced by the arguments
+std::string expanded(const std::string& file, const std::vector<std::string>& args) {
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string body = text.str();
+  for (size_t a = 0; a < args.size(); ++a) {
+    std::string mark = fmt::format("#{}#", a + 1);
+    for (size_t at = body.find(mark); at != std::string::npos; at = body.find(mark, at + args[a].size()))
+      body.replace(at, mark.size(), args[a]);
   }
-  if (file.empty()) return false;
-  if (macro_depth_ > 8) l_.error(l_.here, fmt::format("{}(): macros call each other too deeply", name));
-  // the arguments as written, separated by the commas outside parentheses
+  return body;
+}
+
+}  // namespace
+
+// the arguments of NAME(a, b) as written, separated by the commas outside parentheses
+std::vector<std::string> StatementReader::macro_arguments(const Statement& s) {
   std::vector<std::string> args{""};
   int depth = 0;
   size_t k = 2;
@@ -185,21 +196,25 @@ bool StatementReader::macro(const Statement& s) {
     else args.back() += t.text;
   }
   if (!s.tokens[k].is(")") || s.tokens[k + 1].kind != Token::end)
-    l_.error({s.tokens[k].line, s.tokens[k].column}, fmt::format("{}(...): expected ')' at the end of the macro call", name));
-  std::ifstream in(file);
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string body = text.str();
-  for (size_t a = 0; a < args.size(); ++a) {
-    std::string mark = fmt::format("#{}#", a + 1);
-    for (size_t at = body.find(mark); at != std::string::npos; at = body.find(mark, at + args[a].size()))
-      body.replace(at, mark.size(), args[a]);
-  }
+    l_.error({s.tokens[k].line, s.tokens[k].column},
+             fmt::format("{}(...): expected ')' at the end of the macro call", s.tokens[0].text));
+  return args;
+}
+
+// NAME(a, b): the macro file NAME.a next to the listing, with #1#, #2# replaced by the arguments.
+// Its statements are placed at the call; an error in one names the macro file's line.
+bool StatementReader::macro(const Statement& s) {
+  if (!s.tokens[1].is("(")) return false;
+  const std::string& name = s.tokens[0].text;
+  std::string file = macro_file(l_.path, name);
+  if (file.empty()) return false;
+  if (macro_depth_ > 8) l_.error(l_.here, fmt::format("{}(): macros call each other too deeply", name));
+  std::vector<std::string> args = macro_arguments(s);
   Where call = l_.here;
   std::string shown = fmt::format("{}({})", name, fmt::join(args, ", "));
   std::vector<Statement> stmts;
   try {
-    stmts = read_statements(body, file);
+    stmts = read_statements(expanded(file, args), file);
   } catch (const ModelError& e) {
     l_.error(call, fmt::format("in {}: {}", shown, e.what()));
   }
@@ -390,24 +405,27 @@ void StatementReader::inertia(Parser& p) {
     I[1][2] = I[2][1] = vals[4];
     I[2][0] = I[0][2] = vals[5];
   }
-  if (!about.empty() && !(l_.is_point_name(about) && l_.point_of(about, about_at) == body.point)) {
-    Place* f = l_.place(about);
-    if (!f || f->frame < 0)
-      l_.error(about_at, fmt::format("INERTIA {}({}): only the mass centre or a frame is supported in the parentheses", b, about));
-    // components in frame F: I_B = R_BF I_F R_FB, which must not change with time
-    Mat3 R = l_.frames.dcm(body.frame, f->frame);
-    Mat3 J;
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) {
-        J[i][j] = 0;
-        for (int a = 0; a < 3; ++a)
-          for (int c = 0; c < 3; ++c) J[i][j] += R[i][a] * I[a][c] * R[j][c];
-        if (!l_.dt(J[i][j]).is_zero())
-          l_.error(about_at, fmt::format("INERTIA {}({}): '{}' turns relative to '{}'", b, about, about, b));
-      }
-    I = J;
-  }
+  if (!about.empty() && !(l_.is_point_name(about) && l_.point_of(about, about_at) == body.point))
+    I = inertia_in_body_frame(body, I, about, about_at);
   body.inertia = {I[0][0], I[1][1], I[2][2], I[0][1], I[1][2], I[2][0]};
+}
+
+// INERTIA B(F): components in frame F, I_B = R_BF I_F R_FB, which must not change with time
+Mat3 StatementReader::inertia_in_body_frame(const BodyInfo& body, const Mat3& I, const std::string& about, Where at) {
+  Place* f = l_.place(about);
+  if (!f || f->frame < 0)
+    l_.error(at, fmt::format("INERTIA {}({}): only the mass centre or a frame is supported in the parentheses", body.name, about));
+  Mat3 R = l_.frames.dcm(body.frame, f->frame);
+  Mat3 J;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      J[i][j] = 0;
+      for (int a = 0; a < 3; ++a)
+        for (int c = 0; c < 3; ++c) J[i][j] += R[i][a] * I[a][c] * R[j][c];
+      if (!l_.dt(J[i][j]).is_zero())
+        l_.error(at, fmt::format("INERTIA {}({}): '{}' turns relative to '{}'", body.name, about, about, body.name));
+    }
+  return J;
 }
 
 // ---- kinematics ----------------------------------------------------------------------------------

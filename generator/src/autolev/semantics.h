@@ -46,6 +46,8 @@ class StatementReader {
   void zero_assignment(const Statement& s, const std::string& op, const Expr& rhs);
   void unknown_command(const Statement& s);
   bool macro(const Statement& s);
+  std::vector<std::string> macro_arguments(const Statement& s);
+  Mat3 inertia_in_body_frame(const BodyInfo& body, const Mat3& I, const std::string& about, Where at);
   ex constant_value(const DeclaredName& d);
   double number(const Expr& e, const std::string& what);
   Where at(const Token& t) const { return {t.line, t.column}; }
