@@ -673,6 +673,12 @@ void StatementReader::encode(Parser& p) {
   do {
     Where w{p.peek().line, p.peek().column};
     std::string name = p.name("a name");
+    if (p.at("'")) {
+      while (p.accept("'")) {
+      }
+      l_.note(w, fmt::format("ENCODE {}': derivatives are kanegen's q' and u' (not an output)", name));
+      continue;
+    }
     if (auto it = matrices_.find(lower(name)); it != matrices_.end()) {
       for (auto& el : it->second) l_.outputs.push_back({el, w});
     } else if (l_.scalar(name)) {

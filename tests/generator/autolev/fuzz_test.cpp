@@ -14,8 +14,12 @@
 namespace kanegen::gen {
 namespace {
 
+const std::string kListings = std::string(KANEGEN_SOURCE_DIR) + "/tests/generator/autolev/listings/";
+// the mutated listings are read as if they stood with the others (so that macro files are found)
+const std::string kPath = kListings + "fuzz.al";
+
 std::string listing(const std::string& name) {
-  std::ifstream in(std::string(KANEGEN_SOURCE_DIR) + "/tests/generator/autolev/listings/" + name + ".al");
+  std::ifstream in(kListings + name + ".al");
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
@@ -77,11 +81,11 @@ TEST(AutolevFuzz, MutatedListingsImportOrStopWithALocatedError) {
       int lines = static_cast<int>(lines_of(text).size());
       auto t0 = std::chrono::steady_clock::now();
       try {
-        AutolevImport im = import_autolev_from_string(text, "fuzz.al");
+        AutolevImport im = import_autolev_from_string(text, kPath);
         // every warning names a line and column of the listing
         for (const auto& w : im.warnings) {
           int line = 0, column = 0;
-          EXPECT_EQ(std::sscanf(w.c_str(), "fuzz.al:%d:%d:", &line, &column), 2) << w;
+          EXPECT_EQ(std::sscanf(w.c_str() + kPath.size(), ":%d:%d:", &line, &column), 2) << w;
           EXPECT_GE(line, 1) << w;
           EXPECT_GE(column, 1) << w;
         }
@@ -90,7 +94,7 @@ TEST(AutolevFuzz, MutatedListingsImportOrStopWithALocatedError) {
       } catch (const ModelError& e) {
         ++refused;
         std::string what = e.what();
-        EXPECT_EQ(e.where().file, "fuzz.al") << what << "\n--- listing ---\n" << text;
+        EXPECT_EQ(e.where().file, kPath) << what << "\n--- listing ---\n" << text;
         EXPECT_GE(e.where().line, 1) << what << "\n--- listing ---\n" << text;
         EXPECT_LE(e.where().line, lines + 1) << what << "\n--- listing ---\n" << text;
         EXPECT_GE(e.where().column, 1) << what << "\n--- listing ---\n" << text;

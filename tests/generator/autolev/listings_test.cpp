@@ -88,7 +88,7 @@ TEST(AutolevListings, BodyFixedRatesMatchKanesMethod) {
 }
 
 // gait2d's way: VARIABLES as parameters and lengths in V2PTS, q{5}'', VECTOR(), FORCE_P> +=,
-// matrices for output, SOLVE(Zero, qdd), EXIT
+// a macro file (ground_spring.a), matrices for output, SOLVE(Zero, qdd), EXIT
 TEST(AutolevListings, PlanarWalkerMatchesKanesMethod) {
   std::vector<std::string> w;
   GeneratedModel g = imported("planar_walker", &w);

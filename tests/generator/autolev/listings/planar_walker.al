@@ -1,5 +1,6 @@
 % a planar trunk and two-link leg written as gait2d is: parameters declared as VARIABLES and used
-% as lengths in V2PTS, second-order motion variables, VECTOR(), FORCE_P> +=, matrices for output
+% as lengths in V2PTS, second-order motion variables, VECTOR(), FORCE_P> +=, a macro file
+% (ground_spring.a), matrices for output
 Variables par__mT, par__IT, par__cT, par__mH, par__IH, par__cH, par__LH, par__mS, par__IS, par__cS
 Newtonian Ground
 Variables gravity
@@ -40,9 +41,7 @@ Force_TrunkO> += mom1*Ground1> + mom2*Ground2>
 Torque(Ground/Trunk, mom3*Ground3>)
 Torque(Trunk/Thigh, mom4*Ground3>)
 Torque(Thigh/Shank, mom5*Ground3>)
-yFoot = dot(P_GroundO_Foot>, Ground2>)
-Ffoot> := -1000*yFoot*Ground2> - 10*dot(V_Foot_Ground>, Ground1>)*Ground1>;
-Force_Foot> += Ffoot>
+ground_spring(Foot)
 Stick = [dot(P_GroundO_Foot>, Ground1>); yFoot]
 encode Stick
 Zero = (Fr() + FrStar())
