@@ -23,3 +23,8 @@ add_test(NAME cli.cache_list_and_clean
 add_test(NAME cli.failed_simulation_keeps_its_samples
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/failure_test.sh $<TARGET_FILE:kanegen> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/failure)
 set_tests_properties(cli.failed_simulation_keeps_its_samples PROPERTIES ENVIRONMENT "KANEGEN_CACHE_DIR=${CMAKE_BINARY_DIR}/model-cache")
+
+# kanegen import-autolev: located errors, --permissive, an import equal to its listing
+add_test(NAME cli.import_autolev
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/import_autolev_test.sh $<TARGET_FILE:kanegen> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/import_autolev)
+set_tests_properties(cli.import_autolev PROPERTIES ENVIRONMENT "KANEGEN_CACHE_DIR=${CMAKE_BINARY_DIR}/model-cache")
