@@ -410,20 +410,34 @@ void StatementReader::inertia(Parser& p) {
   body.inertia = {I[0][0], I[1][1], I[2][2], I[0][1], I[1][2], I[2][0]};
 }
 
-// INERTIA B(F): components in frame F, I_B = R_BF I_F R_FB, which must not change with time
+// INERTIA B(F): components in frame F, I_B = R_BF I_F R_FB. F may turn relative to B only where
+// that leaves the components alone (a disc's inertia in its non-spinning frame): they are
+// compared at seeded values of the motion variables and taken with the motion variables at 0
 Mat3 StatementReader::inertia_in_body_frame(const BodyInfo& body, const Mat3& I, const std::string& about, Where at) {
   Place* f = l_.place(about);
   if (!f || f->frame < 0)
     l_.error(at, fmt::format("INERTIA {}({}): only the mass centre or a frame is supported in the parentheses", body.name, about));
   Mat3 R = l_.frames.dcm(body.frame, f->frame);
+  GiNaC::exmap at_rest, seeded[2];
+  int n = 0;
+  for (auto& [k, s] : l_.scalars)
+    if (s.kind == ScalarKind::motion) {
+      at_rest[s.sym] = 0;
+      seeded[0][s.sym] = 0.37 + 0.11 * n;
+      seeded[1][s.sym] = -0.83 + 0.29 * n++;
+    }
   Mat3 J;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) {
-      J[i][j] = 0;
+      ex e = 0;
       for (int a = 0; a < 3; ++a)
-        for (int c = 0; c < 3; ++c) J[i][j] += R[i][a] * I[a][c] * R[j][c];
-      if (!l_.dt(J[i][j]).is_zero())
-        l_.error(at, fmt::format("INERTIA {}({}): '{}' turns relative to '{}'", body.name, about, about, body.name));
+        for (int c = 0; c < 3; ++c) e += R[i][a] * I[a][c] * R[j][c];
+      ex d = (e.subs(seeded[0]) - e.subs(seeded[1])).evalf();
+      for (auto& [k, s] : l_.scalars)
+        if (s.kind != ScalarKind::motion) d = d.subs(s.sym == 1.3 + 0.07 * s.seq).evalf();
+      if (!GiNaC::is_a<GiNaC::numeric>(d) || std::abs(GiNaC::ex_to<GiNaC::numeric>(d).to_double()) > 1e-12)
+        l_.error(at, fmt::format("INERTIA {}({}): the components in '{}' change as '{}' turns", body.name, about, about, body.name));
+      J[i][j] = e.subs(at_rest);
     }
   return J;
 }

@@ -110,6 +110,19 @@ TEST(AutolevSemantics, KaneAndSolveAreNotes) {
   EXPECT_EQ(l->notes.size(), 3u);
 }
 
+TEST(AutolevSemantics, InertiaInAnotherFrame) {
+  // a disc spinning about b2: its inertia in the non-spinning frame b is its inertia in c
+  auto l = read("newtonian n\nframes b\nbodies c\nmotionvariables' q', s'\nconstants I, J\n"
+                "simprot(n, b, 1, q)\nsimprot(b, c, 2, s)\ninertia c(b), I, J, I\n");
+  EXPECT_TRUE(l->bodies[0].inertia[0].is_equal(l->scalar("I")->sym)) << l->bodies[0].inertia[0];
+  EXPECT_TRUE(l->bodies[0].inertia[1].is_equal(l->scalar("J")->sym));
+  EXPECT_TRUE(l->bodies[0].inertia[5].is_zero()) << l->bodies[0].inertia[5];
+  // an inertia that is not symmetric about the spin axis would change: refused
+  expect_error("newtonian n\nframes b\nbodies c\nmotionvariables' q', s'\nconstants I, J, K\n"
+               "simprot(n, b, 1, q)\nsimprot(b, c, 2, s)\ninertia c(b), I, J, K\n",
+               "s.al:8:11", "the components in 'b' change as 'c' turns");
+}
+
 TEST(AutolevSemantics, ExitEndsTheListing) {
   auto l = read("constants a\nexit\nthis is not read\n");
   EXPECT_EQ(l->notes.size(), 1u);
