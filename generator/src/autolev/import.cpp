@@ -45,7 +45,7 @@ AutolevImport import_autolev_from_string(const std::string& text, const std::str
     throw AutolevError(e.where(), e.what_only(), l.formatted(l.warnings));
   } catch (const autolev::AlgebraError& e) {
     throw AutolevError(SourceLoc{path, l.here.line, l.here.column}, e.what(), l.formatted(l.warnings));
-  } catch (const std::exception&) {
+  } catch (...) {
     // a library's own failure: reported at the statement, without its internals
     throw AutolevError(SourceLoc{path, l.here.line, l.here.column}, "this statement cannot be evaluated",
                        l.formatted(l.warnings));

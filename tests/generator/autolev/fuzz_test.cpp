@@ -1,5 +1,5 @@
 // The importer on mutated listings: characters and lines deleted, inserted, swapped, numbers made
-// extreme. Every import either succeeds or stops with a ModelError located in the listing (a line
+// extreme; strict and --permissive. Every import either succeeds or stops with a ModelError located in the listing (a line
 // of it, a column >= 1) that shows no library internals; nothing crashes, nothing hangs.
 #include <gtest/gtest.h>
 
@@ -81,7 +81,8 @@ TEST(AutolevFuzz, MutatedListingsImportOrStopWithALocatedError) {
       int lines = static_cast<int>(lines_of(text).size());
       auto t0 = std::chrono::steady_clock::now();
       try {
-        AutolevImport im = import_autolev_from_string(text, kPath);
+        // every other one with --permissive, which leaves statements out
+        AutolevImport im = import_autolev_from_string(text, kPath, AutolevOptions{n % 2 == 1});
         // every warning names a line and column of the listing
         for (const auto& w : im.warnings) {
           int line = 0, column = 0;
