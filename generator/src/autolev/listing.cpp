@@ -186,18 +186,17 @@ ex Listing::derivative_variable(const std::string& k) {
   Scalar sc(name, ScalarKind::variable, x.at);
   sc.sym = d;
   by_symbol[d] = lower(name);
-  Scalar& ds = scalars.emplace(lower(name), sc).first->second;
-  if (resolving) {
-    // once the listing is read, a new derivative is formed at once
-    ex v = fin(dt(scalars.at(k).value));
-    Scalar& dsr = scalars.at(lower(name));
-    dsr.value = v;
-    dsr.assigned = true;
-    dsr.assigned_at = scalars.at(k).assigned_at;
-  } else {
-    (void)ds;
-    dt_pending.push_back(k);
+  scalars.emplace(lower(name), sc);
+  if (!resolving) {
+    dt_pending.push_back(k);  // formed once the listing is read
+    return d;
   }
+  // once the listing is read, a new derivative is formed at once
+  ex v = fin(dt(scalars.at(k).value));
+  Scalar& ds = scalars.at(lower(name));
+  ds.value = v;
+  ds.assigned = true;
+  ds.assigned_at = scalars.at(k).assigned_at;
   return d;
 }
 

@@ -93,36 +93,50 @@ bool StatementReader::read(const Statement& s) {
   }
 }
 
-bool StatementReader::statement(const Statement& s) {
-  ev_.declare_unknown = false;
-  const Token& first = s.tokens[0];
-  // an assignment: the first '=' (or := += -= *= /=) outside parentheses
+namespace {
+
+// the first '=' (or := += -= *= /=) outside parentheses, 0 when there is none
+size_t assignment_at(const Statement& s) {
   int depth = 0;
   for (size_t i = 0; i < s.tokens.size(); ++i) {
     const Token& t = s.tokens[i];
     if (t.is("(") || t.is("[")) ++depth;
     if (t.is(")") || t.is("]")) --depth;
-    bool assigns = t.is("=") || t.is(":=") || t.is("+=") || t.is("-=") || t.is("*=") || t.is("/=");
-    if (assigns && depth == 0) {
-      std::string head = lower(first.text);
-      // declarations with values (CONSTANTS g = 9.81, MASS A = mA) are not assignments
-      bool declares = first.kind == Token::name && (one_of(head, {"constants", "constant", "variables", "variable",
-                                                                  "specified", "mass", "inertia", "input", "units",
-                                                                  "motionvariables", "motionvariable"}) ||
-                                                     constraint(head)) &&
-                      i > 1 && !s.tokens[1].is(">") && !s.tokens[1].is("'") && (head == "units" || !s.tokens[1].is("["));
-      if (!declares) {
-        if (constraint(head))
-          l_.error(at(first), fmt::format("{}: constraints are not supported yet (without them the listing "
-                                          "would import as a different system)", first.text));
-        assignment(s, i);
-        return true;
-      }
-      break;
+    if (depth == 0 && (t.is("=") || t.is(":=") || t.is("+=") || t.is("-=") || t.is("*=") || t.is("/="))) return i;
+  }
+  return 0;
+}
+
+bool is_declaration(const std::string& head) {
+  return one_of(head, {"newtonian", "bodies", "body", "frames", "frame", "points", "point", "particles", "particle",
+                       "constants", "constant", "variables", "variable", "motionvariables", "motionvariable",
+                       "specified", "mass", "inertia", "imaginary"});
+}
+
+}  // namespace
+
+void StatementReader::refuse_constraint(const Token& t) {
+  l_.error(at(t), fmt::format("{}: constraints are not supported yet (without them the listing would import as a "
+                              "different system)", t.text));
+}
+
+bool StatementReader::statement(const Statement& s) {
+  ev_.declare_unknown = false;
+  const Token& first = s.tokens[0];
+  std::string head = first.kind == Token::name ? lower(first.text) : "";
+  if (size_t eq = assignment_at(s)) {
+    // CONSTANTS g = 9.81, MASS A = mA, INPUT x = 1, UNITS [x] = m: values in a command, not assignments
+    const Token& second = s.tokens[1];
+    bool command_with_values = (is_declaration(head) || one_of(head, {"input", "units"})) && eq > 1 &&
+                               !second.is(">") && !second.is("'") && (head == "units" || !second.is("["));
+    if (constraint(head)) refuse_constraint(first);
+    if (!command_with_values) {
+      assignment(s, eq);
+      return true;
     }
   }
-  if (first.kind != Token::name) l_.error(at(first), fmt::format("expected a command or an assignment, found {}", describe(first)));
-  return command(lower(first.text), s);
+  if (head.empty()) l_.error(at(first), fmt::format("expected a command or an assignment, found {}", describe(first)));
+  return command(head, s);
 }
 
 bool StatementReader::command(const std::string& head, const Statement& s) {
@@ -131,16 +145,12 @@ bool StatementReader::command(const std::string& head, const Statement& s) {
     l_.note(l_.here, "EXIT: the rest of the listing is not read");
     return false;
   }
-  if (constraint(head))
-    l_.error(l_.here, fmt::format("{}: constraints are not supported yet (without them the listing would import "
-                                  "as a different system)", s.tokens[0].text));
+  if (constraint(head)) refuse_constraint(s.tokens[0]);
   if (no_effect(head)) {
     l_.note(l_.here, fmt::format("'{}' has no effect on the imported model", s.text));
     return true;
   }
-  if (one_of(head, {"newtonian", "bodies", "body", "frames", "frame", "points", "point", "particles", "particle",
-                    "constants", "constant", "variables", "variable", "motionvariables", "motionvariable",
-                    "specified", "mass", "inertia", "imaginary"})) {
+  if (is_declaration(head)) {
     declaration(head, s);
     return true;
   }
@@ -151,7 +161,7 @@ bool StatementReader::command(const std::string& head, const Statement& s) {
   else if (head == "solve") solve(p);
   else if (head == "input") input(p);
   else if (head == "output") output(p);
-  else if (head == "units") units(p, s);
+  else if (head == "units") units(p);
   else if (head == "encode") encode(p);
   else if (!macro(s)) unknown_command(s);
   return true;
@@ -664,7 +674,7 @@ void StatementReader::output(Parser& p) {
   } while (p.accept(","));
 }
 
-void StatementReader::units(Parser& p, const Statement& s) {
+void StatementReader::units(Parser& p) {
   std::vector<DeclaredName> names;
   if (p.accept("[")) {
     do {
@@ -678,7 +688,6 @@ void StatementReader::units(Parser& p, const Statement& s) {
   p.expect("=", "the names in UNITS");
   std::string unit;
   for (; !p.at_end(); p.skip()) unit += p.peek().text;
-  (void)s;
   for (auto& n : names) l_.units[lower(n.name)] = unit;
 }
 

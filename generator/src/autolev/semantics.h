@@ -21,6 +21,7 @@ class StatementReader {
 
  private:
   bool statement(const Statement& s);
+  [[noreturn]] void refuse_constraint(const Token& t);
   bool command(const std::string& head, const Statement& s);
   void declaration(const std::string& head, const Statement& s);
   void frames_and_points(const std::string& head, Parser& p);
@@ -34,7 +35,7 @@ class StatementReader {
   void solve(Parser& p);
   void input(Parser& p);
   void output(Parser& p);
-  void units(Parser& p, const Statement& s);
+  void units(Parser& p);
   void encode(Parser& p);
   void assignment(const Statement& s, size_t eq);
   void scalar_assignment(const Token& name, int primes, const std::string& op, const Expr& rhs);
