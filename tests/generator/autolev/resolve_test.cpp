@@ -117,11 +117,6 @@ TEST(AutolevResolve, NoNewtonianFrame) {
   testing::expect_located_error([] { resolved("constants a\n"); }, "r.al:1:1", "no NEWTONIAN frame");
 }
 
-}  // namespace
-}  // namespace kanegen::gen::autolev
-
-namespace kanegen::gen::autolev {
-namespace {
 
 TEST(AutolevResolve, AFrameAtRestWithoutSimprotIsAlignedWithN) {
   auto l = resolved("newtonian n\nbodies a\nw_a_n> = 0>\n");

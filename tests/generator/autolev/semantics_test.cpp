@@ -176,11 +176,6 @@ TEST(AutolevSemantics, WhatCannotBeFormedIsAnErrorWhereItIs) {
   expect_error("newtonian n\nbodies a\nw_a_n>> = 0>\n", "s.al:3:1", "dyadics are not supported");
 }
 
-}  // namespace
-}  // namespace kanegen::gen::autolev
-
-namespace kanegen::gen::autolev {
-namespace {
 
 // a macro file next to the listing: NAME(args) reads NAME.a with #1#, #2# replaced
 TEST(AutolevSemantics, MacroFilesAreExpandedAtTheCall) {
@@ -207,11 +202,6 @@ TEST(AutolevSemantics, MacroFilesAreExpandedAtTheCall) {
   }
 }
 
-}  // namespace
-}  // namespace kanegen::gen::autolev
-
-namespace kanegen::gen::autolev {
-namespace {
 
 TEST(AutolevSemantics, PermissiveLeavesOutAssignmentsAndWhatUsesThem) {
   const std::string text = kPendulum + "e = nicheck()\nf = 2*e\noutput e\nx = 2*l\n";
