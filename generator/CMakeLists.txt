@@ -11,6 +11,9 @@ add_library(kanegen_generator
   src/autolev/listing.cpp
   src/autolev/evaluate.cpp
   src/autolev/semantics.cpp
+  src/autolev/declarations.cpp
+  src/autolev/commands.cpp
+  src/autolev/assignments.cpp
   src/autolev/resolve.cpp
   src/autolev/writer.cpp
   src/autolev/import.cpp

@@ -1,6 +1,7 @@
 # generator tests: errors, reuse, code emission
 add_executable(kanegen_generator_tests model_errors_test.cpp overlay_test.cpp loads_test.cpp codegen_test.cpp
-  autolev/lexer_test.cpp autolev/parser_test.cpp autolev/algebra_test.cpp autolev/semantics_test.cpp
+  autolev/lexer_test.cpp autolev/parser_test.cpp autolev/algebra_test.cpp autolev/listing_test.cpp autolev/evaluate_test.cpp
+  autolev/semantics_test.cpp autolev/declarations_test.cpp autolev/commands_test.cpp autolev/assignments_test.cpp
   autolev/resolve_test.cpp autolev/writer_test.cpp autolev/import_test.cpp autolev/listings_test.cpp
   autolev/fuzz_test.cpp)
 target_link_libraries(kanegen_generator_tests PRIVATE kanegen::jit GTest::gtest_main nlohmann_json::nlohmann_json)

@@ -1,9 +1,15 @@
 // Autolev listings: what each statement means (declarations, kinematics, loads, settings),
-// recorded in the Listing. Statements kanegen cannot reproduce are errors: constraints always,
-// statements that leave the equations of motion alone (linearisation, matrices kanegen does not
-// use, unknown commands) unless --permissive makes them warnings.
+// recorded in the Listing. semantics.cpp reads a statement and sends it on; declarations.cpp,
+// commands.cpp and assignments.cpp give each kind its meaning. Statements kanegen cannot
+// reproduce are errors: constraints always; statements that leave the equations of motion alone
+// (linearisation, matrix elements, unknown commands and functions) unless --permissive makes
+// them warnings and leaves them out.
 #pragma once
 
+#include <initializer_list>
+#include <map>
+#include <set>
+#include <string>
 #include <vector>
 
 #include "autolev/evaluate.h"
@@ -62,5 +68,8 @@ class StatementReader {
 
 // the commands and declarations the importer knows (for "did you mean")
 const std::vector<std::string>& known_commands();
+
+// s is one of the names (lower case)
+bool one_of(const std::string& s, std::initializer_list<const char*> names);
 
 }  // namespace kanegen::gen::autolev
