@@ -33,3 +33,8 @@ set_tests_properties(cli.time_varying_input PROPERTIES ENVIRONMENT "KANEGEN_CACH
 add_test(NAME cli.run_writes_opensim_motions
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_opensim_test.sh $<TARGET_FILE:kanegen> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/opensim)
 set_tests_properties(cli.run_writes_opensim_motions PROPERTIES ENVIRONMENT "KANEGEN_CACHE_DIR=${CMAKE_BINARY_DIR}/model-cache")
+
+# kanegen import-autolev: located errors, --permissive, an import equal to its listing
+add_test(NAME cli.import_autolev
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/import_autolev_test.sh $<TARGET_FILE:kanegen> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/import_autolev)
+set_tests_properties(cli.import_autolev PROPERTIES ENVIRONMENT "KANEGEN_CACHE_DIR=${CMAKE_BINARY_DIR}/model-cache")

@@ -1,7 +1,7 @@
 // The expression fault locator: offsets and messages, and sound text left alone.
 #include <gtest/gtest.h>
 
-#include "../../generator/src/expression_syntax.h"
+#include "expression_syntax.h"
 
 namespace kanegen::gen {
 namespace {
