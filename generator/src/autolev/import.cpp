@@ -69,12 +69,21 @@ ModelSpec imported_model_spec(const AutolevImport& im) {
     return spec;
   } catch (const ModelError& e) {
     if (e.where().file != virtual_name) throw;
-    int line = e.where().line;
-    SourceLoc at{im.listing, 1, 1};
-    if (line >= 1 && line <= static_cast<int>(im.origin.size())) at = im.origin[line - 1];
-    // the expression parser's own location (in brackets) is not the user's
-    std::string what = e.what_only().substr(0, e.what_only().find("\n["));
-    throw AutolevError(at, "the imported model is not valid: " + what.substr(0, what.find(" [GiNaC")), im.warnings);
+    // each error of the imported model at the listing's statement that made the offending line
+    auto at_listing = [&](const ModelError& x) {
+      int line = x.where().line;
+      SourceLoc at{im.listing, 1, 1};
+      if (line >= 1 && line <= static_cast<int>(im.origin.size())) at = im.origin[line - 1];
+      return std::make_pair(at, "the imported model is not valid: " + x.what_only());
+    };
+    const auto* several = dynamic_cast<const ModelErrors*>(&e);
+    const std::vector<ModelError> errors = several ? several->errors() : std::vector<ModelError>{e};
+    auto [at, what] = at_listing(errors.front());
+    for (std::size_t i = 1; i < errors.size(); ++i) {
+      auto [more_at, more] = at_listing(errors[i]);
+      what += "\n" + more_at.str() + ": " + more;
+    }
+    throw AutolevError(at, what, im.warnings);
   }
 }
 
