@@ -41,6 +41,7 @@ kanegen_runtime_library(report
   src/document.cpp
   src/channels.cpp
   src/stick_figure.cpp
+  src/recorded_figure.cpp
   src/simulation_sections.cpp
   src/match_sections.cpp
   src/diagnosis_sections.cpp
@@ -50,4 +51,4 @@ kanegen_runtime_library(report
   ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp
 )
 target_include_directories(kanegen_report PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(kanegen_report PUBLIC nlohmann_json::nlohmann_json PRIVATE kanegen::runtime fmt::fmt)
+target_link_libraries(kanegen_report PUBLIC nlohmann_json::nlohmann_json kanegen::data PRIVATE kanegen::runtime fmt::fmt)

@@ -1,6 +1,7 @@
 // draws the report's data (the JSON of #report-data) into #report: plots with uPlot, tables, heat
 // maps, stick figures. Every plot's element gets data-drawn="true" once uPlot has drawn it, every
-// stick figure's canvas the frame it shows in data-frame.
+// stick figure's canvas the frame it shows in data-frame and the recorded points drawn in it in
+// data-recorded.
 (function () {
   "use strict";
   const doc = JSON.parse(document.getElementById("report-data").textContent);
@@ -14,25 +15,24 @@
     return e;
   }
 
-  // vertical marks at the events, labelled at the top
+  // vertical marks at the events, labelled at the top; a recording's in red, dotted, labelled below
   function eventsPlugin(events) {
     return {
       hooks: {
         draw: [u => {
           const ctx = u.ctx;
           ctx.save();
-          ctx.strokeStyle = "#555";
-          ctx.fillStyle = "#555";
-          ctx.setLineDash([4, 3]);
           ctx.font = Math.round(10 * devicePixelRatio) + "px sans-serif";
           for (const e of events) {
             const x = Math.round(u.valToPos(e.t, "x", true));
             if (x < u.bbox.left || x > u.bbox.left + u.bbox.width) continue;
+            ctx.strokeStyle = ctx.fillStyle = e.recorded ? "#d62728" : "#555";
+            ctx.setLineDash(e.recorded ? [2, 3] : [4, 3]);
             ctx.beginPath();
             ctx.moveTo(x, u.bbox.top);
             ctx.lineTo(x, u.bbox.top + u.bbox.height);
             ctx.stroke();
-            ctx.fillText(e.label, x + 3, u.bbox.top + 12 * devicePixelRatio);
+            ctx.fillText(e.label, x + 3, u.bbox.top + (e.recorded ? 24 : 12) * devicePixelRatio);
           }
           ctx.restore();
         }],
@@ -141,6 +141,27 @@
     const px = x => w / 2 + scale * (x - cx), py = y => h / 2 - scale * (y - cy);
     const ctx = canvas.getContext("2d");
 
+    // the recorded points as dots, those of one chain joined by a dashed line; returns how many
+    function drawRecorded(k) {
+      ctx.save();
+      ctx.strokeStyle = ctx.fillStyle = "#222";
+      ctx.lineWidth = 1.5;
+      ctx.setLineDash([4, 3]);
+      ctx.beginPath();
+      let chain = null, drawn = 0;
+      for (const p of item.recorded) {
+        if (p.x[k] === null || p.y[k] === null) { chain = null; continue; }
+        const x = px(p.x[k]), y = py(p.y[k]);
+        if (p.chain && p.chain === chain) ctx.lineTo(x, y); else ctx.moveTo(x, y);
+        chain = p.chain;
+        ctx.fillRect(x - 3, y - 3, 6, 6);
+        drawn++;
+      }
+      ctx.stroke();
+      ctx.restore();
+      return drawn;
+    }
+
     function draw(k) {
       ctx.clearRect(0, 0, w, h);
       ctx.strokeStyle = "#aaa";
@@ -158,11 +179,7 @@
         chain = p.chain;
       }
       ctx.stroke();
-      ctx.fillStyle = "#222";
-      for (const p of item.recorded) {
-        if (p.x[k] === null || p.y[k] === null) continue;
-        ctx.fillRect(px(p.x[k]) - 3, py(p.y[k]) - 3, 6, 6);
-      }
+      canvas.dataset.recorded = String(drawRecorded(k));
       label.textContent = "t = " + item.t[k].toFixed(3) + " s";
       canvas.dataset.frame = String(k);
     }

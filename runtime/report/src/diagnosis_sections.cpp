@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <limits>
 
 #include "kanegen/report/channels.h"
 #include "kanegen/report/csv_columns.h"
 #include "kanegen/report/json_file.h"
 #include "kanegen/report/simulation_sections.h"
+#include "kanegen/report/stick_figure.h"
 
 namespace kanegen::report {
 namespace {
@@ -44,23 +44,6 @@ Json rule_table(const Json& rule) {
   Json rows = Json::array();
   for (const auto& [k, v] : rule.items()) rows.push_back({k, v.is_string() ? v.get<std::string>() : v.dump()});
   return table_item("The rule", {"", ""}, rows);
-}
-
-// values (at times t) linearly interpolated at the times x; NaN outside t
-std::vector<double> interpolated(const std::vector<double>& t, const std::vector<double>& values, const std::vector<double>& x) {
-  std::vector<double> out(x.size(), std::numeric_limits<double>::quiet_NaN());
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    if (t.empty() || x[i] < t.front() || x[i] > t.back()) continue;
-    while (k + 1 < t.size() && t[k + 1] < x[i]) ++k;
-    if (k + 1 == t.size() || t[k + 1] == t[k]) {
-      out[i] = values[k];
-      continue;
-    }
-    const double w = (x[i] - t[k]) / (t[k + 1] - t[k]);
-    out[i] = (1 - w) * values[k] + w * values[k + 1];
-  }
-  return out;
 }
 
 // a trial's compared channels before (the base fit) and after the diagnosis, on the base fit's

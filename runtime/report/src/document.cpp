@@ -33,7 +33,10 @@ Json plot_item(const std::string& title, const std::string& y_label, const std::
   Json s = Json::array();
   for (const Series& one : series) s.push_back({{"label", one.label}, {"y", rounded(one.y)}});
   Json e = Json::array();
-  for (const Event& one : events) e.push_back({{"t", rounded(one.t)}, {"label", one.label}});
+  for (const Event& one : events) {
+    e.push_back({{"t", rounded(one.t)}, {"label", one.label}});
+    if (one.recorded) e.back()["recorded"] = true;
+  }
   return {{"type", "plot"}, {"title", title}, {"y_label", y_label}, {"x_label", x_label}, {"log_y", log_y},
           {"x", rounded(x)}, {"series", s}, {"events", e}};
 }

@@ -60,6 +60,23 @@ Json values_table(const Json& score) {
   return table_item("Fitted values", {"trial", "number", "value"}, rows);
 }
 
+// the recording named for the trial (first: the first trial, which "" also names), "" for none
+std::string recording_of(const std::map<std::string, std::string>& recordings, const std::string& trial, bool first) {
+  auto it = recordings.find(trial);
+  if (it == recordings.end() && first) it = recordings.find("");
+  return it == recordings.end() ? "" : it->second;
+}
+
+void check_recording_names(const std::map<std::string, std::string>& recordings, const Json& trials,
+                           const std::string& dir) {
+  for (const auto& [name, rec] : recordings) {
+    if (name.empty() || trials.contains(name)) continue;
+    std::string names;
+    for (const auto& [trial, t] : trials.items()) names += (names.empty() ? "" : ", ") + trial;
+    throw std::runtime_error("--recording " + name + ": " + dir + " has no trial " + name + " (trials: " + names + ")");
+  }
+}
+
 }  // namespace
 
 void add_component_rows(const std::string& name, const Json& c, int depth, Json& rows) {
@@ -68,8 +85,10 @@ void add_component_rows(const std::string& name, const Json& c, int depth, Json&
     for (const auto& [child, cc] : c["of"].items()) add_component_rows(child, cc, depth + 1, rows);
 }
 
-std::vector<Json> match_sections(const std::string& dir, const std::string& id, const std::string& title) {
+std::vector<Json> match_sections(const std::string& dir, const std::string& id, const std::string& title,
+                                 const std::map<std::string, std::string>& recordings) {
   const Json score = read_json_file(dir + "/score.json");
+  check_recording_names(recordings, score["trials"], dir);
   std::vector<Json> out;
   Json overview = Json::array({counts_table(score), trials_table(score)});
   const Json conv = convergence_plot(read_csv_columns(dir + "/convergence.csv"));
@@ -82,10 +101,14 @@ std::vector<Json> match_sections(const std::string& dir, const std::string& id, 
                             breakdown_items(read_json_file(tdir + "/score.json"))));
   }
   out.push_back(section(id + "values", title + "Fitted values", Json::array({values_table(score)})));
+  bool first = true;
   for (const auto& [trial, t] : score["trials"].items()) {
-    const std::string tdir = dir + "/" + trial;
+    const std::string tdir = dir + "/" + trial, rec = recording_of(recordings, trial, first);
+    first = false;
     if (!std::filesystem::exists(tdir + "/timeseries.csv")) continue;
-    for (Json& s : simulation_sections(read_simulation_folder(tdir), id + trial + "-", title + trial + ": "))
+    SimulationFolder f = read_simulation_folder(tdir);
+    if (!rec.empty()) add_recording(f, rec);
+    for (Json& s : simulation_sections(f, id + trial + "-", title + trial + ": "))
       out.push_back(std::move(s));
   }
   return out;

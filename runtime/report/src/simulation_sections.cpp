@@ -3,8 +3,10 @@
 #include <cmath>
 #include <filesystem>
 
+#include "kanegen/data/recording_io.h"
 #include "kanegen/report/channels.h"
 #include "kanegen/report/json_file.h"
+#include "kanegen/report/recorded_figure.h"
 #include "kanegen/report/stick_figure.h"
 
 namespace kanegen::report {
@@ -106,7 +108,44 @@ void add_movement_groups(const SimulationFolder& f, const std::vector<Event>& ev
   }
 }
 
+// the row of t nearest to time
+std::size_t nearest_row(const std::vector<double>& t, double time) {
+  std::size_t k = 0;
+  for (std::size_t i = 1; i < t.size(); ++i)
+    if (std::fabs(t[i] - time) < std::fabs(t[k] - time)) k = i;
+  return k;
+}
+
+// the stick figure of the simulation and, where f has one, of its recording (null when neither has
+// points); the recording's events join ev
+Json stick_figure(const SimulationFolder& f, std::vector<Event>& ev) {
+  const CsvColumns& ts = f.timeseries;
+  const std::vector<std::size_t> frames = frame_rows(ts.rows(), stick_frames);
+  const std::vector<double> t = at_rows(ts.columns[0], frames);
+  const std::vector<StickPoint> points = stick_points(ts, frames);
+  std::vector<StickPoint> recorded;
+  if (f.recording) {
+    const double td = touchdown_time(f.summary);
+    const RecordedFigure r = recorded_figure(*f.recording, f.recording_dir, t, td,
+                                             stick_points(ts, {nearest_row(ts.columns[0], td)}));
+    for (const Event& e : recorded_events(*f.recording, r.time_shift_s)) ev.push_back(e);
+    recorded = r.points;
+  }
+  if (points.empty() && recorded.empty()) return nullptr;
+  return stick_item(f.recording ? "simulation (lines) and recording (dots, dashed)" : "simulation", t, points, recorded);
+}
+
 }  // namespace
+
+void add_recording(SimulationFolder& f, const std::string& rec_dir) {
+  f.recording = data::read_recording(rec_dir);
+  f.recording_dir = rec_dir;
+}
+
+double touchdown_time(const Json& summary) {
+  const double td = number_at(summary, "first_touchdown_s");
+  return std::isfinite(td) ? td : 0;
+}
 
 std::vector<std::string> compared_channels(const CsvColumns& c) {
   std::vector<std::string> names;
@@ -135,7 +174,8 @@ std::vector<Event> simulation_events(const Json& summary) {
 
 std::vector<Json> simulation_sections(const SimulationFolder& f, const std::string& id, const std::string& title) {
   std::vector<Json> out;
-  const std::vector<Event> ev = simulation_events(f.summary);
+  std::vector<Event> ev = simulation_events(f.summary);
+  const Json stick = f.timeseries.rows() ? stick_figure(f, ev) : Json(nullptr);
   if (f.summary.is_object()) out.push_back(section(id + "summary", title + "Summary", Json::array({summary_table(f.summary)})));
   add_movement_groups(f, ev, id, title, out);
   for (Group g : {Group::torques, Group::deformations, Group::accelerations, Group::energy}) {
@@ -144,11 +184,7 @@ std::vector<Json> simulation_sections(const SimulationFolder& f, const std::stri
     if (g == Group::deformations || g == Group::accelerations) items.push_back(peak_table(f.timeseries, g));
     out.push_back(section(id + group_id(g), title + group_title(g), items));
   }
-  const std::vector<std::size_t> frames = frame_rows(f.timeseries.rows(), stick_frames);
-  const std::vector<StickPoint> points = stick_points(f.timeseries, frames);
-  if (!points.empty())
-    out.push_back(section(id + "stick", title + "Stick figure",
-                          Json::array({stick_item("simulation", at_rows(f.timeseries.columns[0], frames), points, {})})));
+  if (!stick.is_null()) out.push_back(section(id + "stick", title + "Stick figure", Json::array({stick})));
   return out;
 }
 

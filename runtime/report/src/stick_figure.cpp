@@ -1,8 +1,25 @@
 #include "kanegen/report/stick_figure.h"
 
 #include <algorithm>
+#include <limits>
 
 namespace kanegen::report {
+
+std::vector<double> interpolated(const std::vector<double>& t, const std::vector<double>& values, const std::vector<double>& x) {
+  std::vector<double> out(x.size(), std::numeric_limits<double>::quiet_NaN());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (t.empty() || x[i] < t.front() || x[i] > t.back()) continue;
+    while (k + 1 < t.size() && t[k + 1] < x[i]) ++k;
+    if (k + 1 == t.size() || t[k + 1] == t[k]) {
+      out[i] = values[k];
+      continue;
+    }
+    const double w = (x[i] - t[k]) / (t[k + 1] - t[k]);
+    out[i] = (1 - w) * values[k] + w * values[k + 1];
+  }
+  return out;
+}
 
 std::vector<double> at_rows(const std::vector<double>& values, const std::vector<std::size_t>& rows) {
   std::vector<double> out;

@@ -5,6 +5,7 @@ add_executable(kanegen_report_test
   csv_columns_test.cpp
   channels_test.cpp
   stick_figure_test.cpp
+  recorded_figure_test.cpp
   simulation_sections_test.cpp
   match_sections_test.cpp
   diagnosis_sections_test.cpp

@@ -21,6 +21,7 @@ struct Series {
 struct Event {
   double t = 0;  // (s)
   std::string label;
+  bool recorded = false;  // a recording's event, drawn apart from the simulation's
 };
 
 // values (n) rounded to 6 significant digits, non-finite as null

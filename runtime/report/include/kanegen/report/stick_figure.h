@@ -19,4 +19,7 @@ std::vector<std::size_t> frame_rows(std::size_t n, std::size_t max_frames);
 // the values at the rows
 std::vector<double> at_rows(const std::vector<double>& values, const std::vector<std::size_t>& rows);
 
+// values (at times t, increasing) linearly interpolated at the times x (increasing); NaN outside t
+std::vector<double> interpolated(const std::vector<double>& t, const std::vector<double>& values, const std::vector<double>& x);
+
 }  // namespace kanegen::report
