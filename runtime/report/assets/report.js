@@ -23,6 +23,7 @@
           const ctx = u.ctx;
           ctx.save();
           ctx.font = Math.round(10 * devicePixelRatio) + "px sans-serif";
+          ctx.textAlign = "left";
           for (const e of events) {
             const x = Math.round(u.valToPos(e.t, "x", true));
             if (x < u.bbox.left || x > u.bbox.left + u.bbox.width) continue;

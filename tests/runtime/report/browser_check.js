@@ -1,7 +1,7 @@
 // Loads a report in headless Chromium and checks what a reader sees: no console errors, one drawn
 // uPlot canvas with ink on it per plot of the report's data, every table, heat map and stick figure
-// there, the stick figure advancing when played and holding when paused, the slider moving it;
-// then takes a screenshot. Prints the load times (load_ms from the driver's request to the drawn
+// there, the stick figure advancing when played and holding when paused, the slider moving it, a
+// recording's points drawn where the data has them; then takes a screenshot. Prints the load times (load_ms from the driver's request to the drawn
 // page, page_ms as the page counts it) and counts as JSON; exits 1 on a failed check.
 //   node browser_check.js REPORT.html SCREENSHOT.png CHROMIUM PLAYWRIGHT_CORE_DIR
 "use strict";
@@ -25,9 +25,19 @@ async function inkedPlots(page) {
   }));
 }
 
-async function checkStickFigures(page) {
+// the recorded points the figure drew at its frame, against those with a position there in the data
+async function checkRecorded(canvas, item) {
+  const k = Number(await canvas.getAttribute("data-frame"));
+  const want = item.recorded.filter(p => p.x[k] !== null && p.y[k] !== null).length;
+  const drawn = Number(await canvas.getAttribute("data-recorded"));
+  check(drawn === want, "the stick figure drew " + drawn + " recorded points of " + want + " at frame " + k);
+  return drawn;
+}
+
+async function checkStickFigures(page, items) {
   const sticks = await page.$$(".item.stick");
-  for (const s of sticks) {
+  let recorded = 0;
+  for (const [i, s] of sticks.entries()) {
     const canvas = await s.$("canvas"), play = await s.$("button.play"), slider = await s.$("input[type=range]");
     const frame = async () => Number(await canvas.getAttribute("data-frame"));
     check(await frame() === 0, "a stick figure starts at frame 0");
@@ -41,8 +51,10 @@ async function checkStickFigures(page) {
     check(await frame() === paused, "the stick figure holds when paused");
     await slider.evaluate(e => { e.value = e.max; e.dispatchEvent(new Event("input")); });
     check(await frame() === Number(await slider.getAttribute("max")), "the slider sets the frame");
+    await slider.evaluate(e => { e.value = Math.floor(e.max / 2); e.dispatchEvent(new Event("input")); });
+    recorded += await checkRecorded(canvas, items[i]);
   }
-  return sticks.length;
+  return { count: sticks.length, recorded: recorded };
 }
 
 (async () => {
@@ -77,12 +89,15 @@ async function checkStickFigures(page) {
     check(sections === data.sections.length, "every section shown");
     const licence = await page.$eval("#uplot-licence", e => e.textContent);
     check(licence.includes("MIT License") && licence.includes("Leon Sorokin"), "uPlot's licence is in the page");
-    const sticks = await checkStickFigures(page);
+    const stickItems = data.sections.flatMap(s => s.items.filter(i => i.type === "stick"));
+    const { count: sticks, recorded } = await checkStickFigures(page, stickItems);
     check(sticks === want("stick"), sticks + " stick figures of " + want("stick"));
+    const withRecording = stickItems.some(i => i.recorded.length > 0);
+    check(!withRecording || recorded > 0, "the recording's points are drawn on the stick figure");
     await page.screenshot({ path: screenshot, fullPage: true });
     check(errors.length === 0, "no console errors: " + errors.join("; "));
     console.log(JSON.stringify({ load_ms: loadMs, page_ms: pageMs, sections: sections, plots: plots.length, tables: tables,
-      heatmaps: heatmaps, stick_figures: sticks, screenshot: screenshot }));
+      heatmaps: heatmaps, stick_figures: sticks, recorded_points: recorded, screenshot: screenshot }));
   } finally {
     await browser.close();
   }

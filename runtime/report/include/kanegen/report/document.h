@@ -50,7 +50,7 @@ struct StickPoint {
 };
 
 // a stick figure: each chain's points joined in order, animated over t (n); recorded points drawn
-// as markers; positions to 0.1 mm
+// as dots, those of one chain (not "") joined by dashed lines; positions to 0.1 mm
 Json stick_item(const std::string& title, const std::vector<double>& t, const std::vector<StickPoint>& simulated,
                 const std::vector<StickPoint>& recorded);
 
