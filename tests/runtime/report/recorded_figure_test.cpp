@@ -33,8 +33,6 @@ data::Recording recording(const std::string& toe, const std::string& knee) {
   return r;
 }
 
-std::vector<double> numbers(const Json& a) { return a.get<std::vector<double>>(); }
-
 class RecordedFigureTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -64,9 +62,9 @@ TEST_F(RecordedFigureTest, PutsTheTouchdownsTogetherAndTheToesOnEachOther) {
   EXPECT_EQ(rec[0]["name"], "toe");
   EXPECT_EQ(rec[1]["name"], "knee");
   // tau = t + 0.3995 s; x - 1.4 m (the recorded toe 1.5 m onto the simulated 0.1 m at touchdown)
-  EXPECT_EQ(numbers(rec[0]["x"]), (std::vector<double>{0.1, 0.1, 0.1}));
-  EXPECT_EQ(numbers(rec[0]["y"]), (std::vector<double>{0.02, 0.02, 0.02}));
-  const std::vector<double> knee_x = numbers(rec[1]["x"]);
+  EXPECT_EQ(test::numbers(rec[0]["x"]), (std::vector<double>{0.1, 0.1, 0.1}));
+  EXPECT_EQ(test::numbers(rec[0]["y"]), (std::vector<double>{0.02, 0.02, 0.02}));
+  const std::vector<double> knee_x = test::numbers(rec[1]["x"]);
   ASSERT_EQ(knee_x.size(), 3u);
   for (std::size_t k = 0; k < 3; ++k) EXPECT_NEAR(knee_x[k], 0.2 + 0.2 * (0.001 * k + 0.3995), 1e-4 / 2);
   // the recorded events beside the simulated ones, on the simulation's time

@@ -22,8 +22,6 @@ const Json* find_section(const std::vector<Json>& ss, const std::string& id) {
   return nullptr;
 }
 
-std::vector<double> numbers(const Json& a) { return a.get<std::vector<double>>(); }
-
 class SimulationSections : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -43,8 +41,8 @@ TEST_F(SimulationSections, PlotsTheColumnsAsTheyAreInTheFile) {
   ASSERT_NE(grf, nullptr);
   const Json& plot = (*grf)["items"][0];
   EXPECT_EQ(plot["type"], "plot");
-  EXPECT_EQ(numbers(plot["x"]), (std::vector<double>{0, 0.001, 0.002}));
-  EXPECT_EQ(numbers(plot["series"][0]["y"]), *f.timeseries.find("grf_z_N"));
+  EXPECT_EQ(test::numbers(plot["x"]), (std::vector<double>{0, 0.001, 0.002}));
+  EXPECT_EQ(test::numbers(plot["series"][0]["y"]), *f.timeseries.find("grf_z_N"));
   ASSERT_EQ(plot["events"].size(), 2u);
   EXPECT_EQ(plot["events"][0]["label"], "touchdown");
   EXPECT_EQ(plot["events"][0]["t"].get<double>(), 0.0005);
@@ -54,7 +52,7 @@ TEST_F(SimulationSections, PlotsTheColumnsAsTheyAreInTheFile) {
   const Json& knee = (*find_section(ss, "angles"))["items"][0];
   EXPECT_EQ(knee["title"], "knee_rad");
   EXPECT_EQ(knee["y_label"], "deg");
-  const std::vector<double> deg = numbers(knee["series"][0]["y"]);
+  const std::vector<double> deg = test::numbers(knee["series"][0]["y"]);
   for (std::size_t i = 0; i < deg.size(); ++i)
     EXPECT_NEAR(deg[i], (*f.timeseries.find("knee_rad"))[i] * 180 / M_PI, 1e-5 * std::fabs(deg[i]));
   EXPECT_NE(find_section(ss, "com"), nullptr);
@@ -84,7 +82,7 @@ TEST_F(SimulationSections, DrawsTheStickFigureByChains) {
   EXPECT_EQ(stick["simulated"][0]["chain"], "leg");
   EXPECT_EQ(stick["simulated"][0]["name"], "toe");
   EXPECT_EQ(stick["simulated"][1]["name"], "knee");
-  EXPECT_EQ(numbers(stick["simulated"][1]["y"]), (std::vector<double>{0.5, 0.49, 0.48}));
+  EXPECT_EQ(test::numbers(stick["simulated"][1]["y"]), (std::vector<double>{0.5, 0.49, 0.48}));
   EXPECT_EQ(stick["simulated"][2]["chain"], "trunk");
 }
 
@@ -99,7 +97,7 @@ TEST_F(SimulationSections, OverlaysTheRecordingWhereCompared) {
   const Json& plot = (*grf)["items"][0];
   EXPECT_EQ(plot["series"][0]["label"], "simulated");
   EXPECT_EQ(plot["series"][1]["label"], "recorded");
-  EXPECT_EQ(numbers(plot["series"][1]["y"]), (std::vector<double>{10, 790, 1490}));
+  EXPECT_EQ(test::numbers(plot["series"][1]["y"]), (std::vector<double>{10, 790, 1490}));
   // groups the comparison lacks come from the time series
   EXPECT_EQ((*find_section(ss, "t-angles"))["items"][0]["series"].size(), 1u);
 }

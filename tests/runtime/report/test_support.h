@@ -4,8 +4,11 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
+
+#include "kanegen/report/document.h"
 
 namespace kanegen::report::test {
 
@@ -23,5 +26,8 @@ inline void write(const std::string& path, const std::string& text) {
   std::filesystem::create_directories(std::filesystem::path(path).parent_path());
   std::ofstream(path) << text;
 }
+
+// a JSON array of numbers as doubles
+inline std::vector<double> numbers(const Json& a) { return a.get<std::vector<double>>(); }
 
 }  // namespace kanegen::report::test
