@@ -61,17 +61,17 @@ double lowest_point_x(const std::vector<StickPoint>& points, std::size_t k) {
 }
 
 RecordedFigure recorded_figure(const data::Recording& r, const std::string& source, const std::vector<double>& t,
-                               double t_touchdown, const std::vector<StickPoint>& simulated_at_touchdown) {
+                               const std::vector<StickPoint>& simulated_at_zero) {
   const auto td = r.events.find("touchdown");
   if (td == r.events.end())
     throw std::runtime_error(source + ": no touchdown event (the recorded figure is placed in time by it)");
   RecordedFigure f;
-  f.time_shift_s = td->second - t_touchdown;
+  f.time_shift_s = td->second;
   const double recorded_x = lowest_point_x(recording_points(r, {td->second}), 0);
   if (!std::isfinite(recorded_x))
     throw std::runtime_error(source + ": no joint centres (<joint>_jc_r.x, .y, .z) or markers (<name>.x, .y, .z in m) "
                                       "with a position at the touchdown");
-  const double simulated_x = lowest_point_x(simulated_at_touchdown, 0);
+  const double simulated_x = lowest_point_x(simulated_at_zero, 0);
   f.x_offset_m = std::isfinite(simulated_x) ? simulated_x - recorded_x : 0;
   std::vector<double> tau(t.size());
   for (std::size_t i = 0; i < t.size(); ++i) tau[i] = t[i] + f.time_shift_s;

@@ -108,16 +108,8 @@ void add_movement_groups(const SimulationFolder& f, const std::vector<Event>& ev
   }
 }
 
-// the row of t nearest to time
-std::size_t nearest_row(const std::vector<double>& t, double time) {
-  std::size_t k = 0;
-  for (std::size_t i = 1; i < t.size(); ++i)
-    if (std::fabs(t[i] - time) < std::fabs(t[k] - time)) k = i;
-  return k;
-}
-
 // the stick figure of the simulation and, where f has one, of its recording (null when neither has
-// points); the recording's events join ev
+// points); the recording's events join ev. A simulation's first row is its t = 0.
 Json stick_figure(const SimulationFolder& f, std::vector<Event>& ev) {
   const CsvColumns& ts = f.timeseries;
   const std::vector<std::size_t> frames = frame_rows(ts.rows(), stick_frames);
@@ -125,9 +117,7 @@ Json stick_figure(const SimulationFolder& f, std::vector<Event>& ev) {
   const std::vector<StickPoint> points = stick_points(ts, frames);
   std::vector<StickPoint> recorded;
   if (f.recording) {
-    const double td = touchdown_time(f.summary);
-    const RecordedFigure r = recorded_figure(*f.recording, f.recording_dir, t, td,
-                                             stick_points(ts, {nearest_row(ts.columns[0], td)}));
+    const RecordedFigure r = recorded_figure(*f.recording, f.recording_dir, t, stick_points(ts, {0}));
     for (const Event& e : recorded_events(*f.recording, r.time_shift_s)) ev.push_back(e);
     recorded = r.points;
   }
@@ -140,11 +130,6 @@ Json stick_figure(const SimulationFolder& f, std::vector<Event>& ev) {
 void add_recording(SimulationFolder& f, const std::string& rec_dir) {
   f.recording = data::read_recording(rec_dir);
   f.recording_dir = rec_dir;
-}
-
-double touchdown_time(const Json& summary) {
-  const double td = number_at(summary, "first_touchdown_s");
-  return std::isfinite(td) ? td : 0;
 }
 
 std::vector<std::string> compared_channels(const CsvColumns& c) {

@@ -10,7 +10,7 @@
 namespace kanegen::report {
 namespace {
 
-// a run's folder: the toe on the ground at x = 0.1 m, touchdown at 0.0005 s
+// a run's folder: the toe on the ground at x = 0.1 m from t = 0
 const char* const timeseries =
     "time_s,grf_z_N,point_leg_toe_x_m,point_leg_toe_y_m,point_leg_knee_x_m,point_leg_knee_y_m\n"
     "0,0,0.1,0,0.2,0.5\n0.001,812.5,0.1,0,0.21,0.49\n0.002,1500.25,0.1,0,0.22,0.48\n";
@@ -61,25 +61,25 @@ TEST_F(RecordedFigureTest, PutsTheTouchdownsTogetherAndTheToesOnEachOther) {
   EXPECT_EQ(rec[0]["chain"], "leg");
   EXPECT_EQ(rec[0]["name"], "toe");
   EXPECT_EQ(rec[1]["name"], "knee");
-  // tau = t + 0.3995 s; x - 1.4 m (the recorded toe 1.5 m onto the simulated 0.1 m at touchdown)
+  // tau = t + 0.4 s; x - 1.4 m (the recorded toe 1.5 m onto the simulated 0.1 m at touchdown)
   EXPECT_EQ(test::numbers(rec[0]["x"]), (std::vector<double>{0.1, 0.1, 0.1}));
   EXPECT_EQ(test::numbers(rec[0]["y"]), (std::vector<double>{0.02, 0.02, 0.02}));
   const std::vector<double> knee_x = test::numbers(rec[1]["x"]);
   ASSERT_EQ(knee_x.size(), 3u);
-  for (std::size_t k = 0; k < 3; ++k) EXPECT_NEAR(knee_x[k], 0.2 + 0.2 * (0.001 * k + 0.3995), 1e-4 / 2);
+  for (std::size_t k = 0; k < 3; ++k) EXPECT_NEAR(knee_x[k], 0.2 + 0.2 * (0.001 * k + 0.4), 1e-4 / 2);
   // the recorded events beside the simulated ones, on the simulation's time
   ASSERT_EQ(grf["events"].size(), 4u);
   EXPECT_EQ(grf["events"][2]["label"], "recorded takeoff");
-  EXPECT_NEAR(grf["events"][2]["t"].get<double>(), 0.7 - 0.3995, 1e-12);
+  EXPECT_NEAR(grf["events"][2]["t"].get<double>(), 0.3, 1e-12);
   EXPECT_EQ(grf["events"][2]["recorded"], true);
   EXPECT_EQ(grf["events"][3]["label"], "recorded touchdown");
-  EXPECT_NEAR(grf["events"][3]["t"].get<double>(), 0.0005, 1e-12);
+  EXPECT_NEAR(grf["events"][3]["t"].get<double>(), 0, 1e-12);
   EXPECT_FALSE(grf["events"][0].contains("recorded"));
 }
 
 TEST_F(RecordedFigureTest, DrawsMarkersAsDotsWithoutJointCentres) {
   data::Recording r = recording("RTOE", "RKNE");
-  const RecordedFigure f = recorded_figure(r, "rec", {0.0, 0.1}, 0.0, {{"leg", "toe", {0.1}, {0.0}}});
+  const RecordedFigure f = recorded_figure(r, "rec", {0.0, 0.1}, {{"leg", "toe", {0.1}, {0.0}}});
   EXPECT_DOUBLE_EQ(f.time_shift_s, 0.4);
   EXPECT_DOUBLE_EQ(f.x_offset_m, 0.1 - 1.5);
   ASSERT_EQ(f.points.size(), 2u);
@@ -102,7 +102,7 @@ TEST_F(RecordedFigureTest, RefusesARecordingWithoutTouchdownOrPoints) {
   EXPECT_THROW(
       {
         try {
-          recorded_figure(r, "rec", {0.0}, 0.0, {});
+          recorded_figure(r, "rec", {0.0}, {});
         } catch (const std::runtime_error& e) {
           EXPECT_STREQ(e.what(), "rec: no touchdown event (the recorded figure is placed in time by it)");
           throw;
@@ -111,7 +111,7 @@ TEST_F(RecordedFigureTest, RefusesARecordingWithoutTouchdownOrPoints) {
       std::runtime_error);
   data::Recording empty;
   empty.events = {{"touchdown", 0.4}};
-  EXPECT_THROW(recorded_figure(empty, "rec", {0.0}, 0.0, {}), std::runtime_error);
+  EXPECT_THROW(recorded_figure(empty, "rec", {0.0}, {}), std::runtime_error);
 }
 
 TEST_F(RecordedFigureTest, NamesTheFolderAndTheTrialInItsErrors) {

@@ -1,11 +1,11 @@
 // kanegen report: a recording (docs/recordings.md) beside a simulation: its joint centres or markers
 // drawn on the stick figure and its events marked on the time plots, on the simulation's time and
 // ground. Conventions:
-//   time: the recording's touchdown event is put at the simulation's touchdown (the summary's
-//     first_touchdown_s, else t = 0): t = tau - tau_touchdown + t_touchdown;
+//   time: the recording's touchdown event is put at the simulation's t = 0, as kanegen match puts it
+//     by default (time_zero_event): t = tau - tau_touchdown;
 //   plane: the lab's X (forward) and Y (up), OpenSim's and OpenCap's axes, as the simulation's x and y;
 //   place: the recorded points are shifted forward or back (not up or down) so that the lowest recorded
-//     point at touchdown lies on the lowest simulated one then (the toe, for a landing on the toes).
+//     point at touchdown lies on the lowest simulated one at t = 0 (the first contact point).
 #pragma once
 
 #include <string>
@@ -32,10 +32,10 @@ struct RecordedFigure {
 };
 
 // the recording's points at the simulation's times t (the figure's frames), aligned as above;
-// simulated_at_touchdown: the simulated points at the touchdown (one frame). Throws
+// simulated_at_zero: the simulated points at t = 0 (one frame). Throws
 // std::runtime_error "source: ..." when the recording has no touchdown event or no points
 RecordedFigure recorded_figure(const data::Recording& r, const std::string& source, const std::vector<double>& t,
-                               double t_touchdown, const std::vector<StickPoint>& simulated_at_touchdown);
+                               const std::vector<StickPoint>& simulated_at_zero);
 
 // the recording's events on the simulation's time (tau - time_shift_s), labelled "recorded <name>"
 std::vector<Event> recorded_events(const data::Recording& r, double time_shift_s);

@@ -35,9 +35,6 @@ std::vector<std::string> compared_channels(const CsvColumns& comparison);
 // touchdown and take-off from a summary (first_touchdown_s, takeoff_s), those it has
 std::vector<Event> simulation_events(const Json& summary);
 
-// the summary's first_touchdown_s, else 0
-double touchdown_time(const Json& summary);
-
 // the summary's numbers, the time histories by group (recorded beside simulated where compared),
 // peak tables of deformations and accelerations, and the stick figure of the point_<chain>_<name>
 // columns (stick_figure.h; at most 300 frames), with f's recording's points and its events where it
