@@ -1,5 +1,7 @@
 #include "kanegen/report/recorded_figure.h"
 
+#include <map>
+
 #include <gtest/gtest.h>
 
 #include "kanegen/data/recording_io.h"
@@ -112,6 +114,27 @@ TEST_F(RecordedFigureTest, RefusesARecordingWithoutTouchdownOrPoints) {
   data::Recording empty;
   empty.events = {{"touchdown", 0.4}};
   EXPECT_THROW(recorded_figure(empty, "rec", {0.0}, {}), std::runtime_error);
+}
+
+// recorded points per stick figure of a document, by section id
+std::map<std::string, std::size_t> recorded_per_figure(const Json& doc) {
+  std::map<std::string, std::size_t> n;
+  for (const Json& s : doc["sections"])
+    for (const Json& i : s["items"])
+      if (i["type"] == "stick") n[s["id"]] = i["recorded"].size();
+  return n;
+}
+
+TEST_F(RecordedFigureTest, GoesWithTheMatchTrialItNames) {
+  data::write_recording(recording("toe_jc_r", "knee_jc_r"), dir + "/rec");
+  test::write(dir + "/match/score.json", R"({"trials": {"dj1": {}, "dj2": {}}})");
+  test::write(dir + "/match/convergence.csv", "round,simulations,best_score,wall_s\n1,10,0.5,1\n");
+  for (const char* trial : {"dj1", "dj2"}) test::write(dir + "/match/" + trial + "/timeseries.csv", timeseries);
+  using Counts = std::map<std::string, std::size_t>;
+  EXPECT_EQ(recorded_per_figure(folder_document(dir + "/match", {{"dj2", dir + "/rec"}})),
+            (Counts{{"dj1-stick", 0}, {"dj2-stick", 2}}));
+  EXPECT_EQ(recorded_per_figure(folder_document(dir + "/match", {{"", dir + "/rec"}})),
+            (Counts{{"dj1-stick", 2}, {"dj2-stick", 0}}));
 }
 
 TEST_F(RecordedFigureTest, NamesTheFolderAndTheTrialInItsErrors) {
