@@ -5,13 +5,14 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "kanegen/atomic_file.h"
 #include "kanegen/signal/csv_table.h"
 #include "kanegen/signal/events.h"
 #include "kanegen/signal/spectrum.h"
@@ -147,8 +148,7 @@ void run_spectral(const SpectralOptions& o) {
   const SignalResult* ref = reference ? &results[*reference - 1] : nullptr;
 
   // OUT.csv: frequency, PSDs, transfer functions
-  std::ofstream out(o.out);
-  if (!out) throw std::runtime_error(o.out + ": cannot open for writing");
+  std::ostringstream out;
   out << "frequency_hz";
   for (const auto& r : results) out << ',' << r.name << "_psd";
   std::vector<std::vector<double>> transfer(results.size());
@@ -166,7 +166,7 @@ void run_spectral(const SpectralOptions& o) {
       if (!t.empty()) out << ',' << number(t[k]);
     out << '\n';
   }
-  if (!out) throw std::runtime_error(o.out + ": write failed");
+  kanegen::write_file_atomically(o.out, out.str());
 
   // summary: header, peaks, bands (printed, and as JSON with --summary)
   nlohmann::json summary = {
@@ -216,11 +216,7 @@ void run_spectral(const SpectralOptions& o) {
     }
     summary["signals"].push_back(signal);
   }
-  if (!o.summary.empty()) {
-    std::ofstream js(o.summary);
-    if (!js) throw std::runtime_error(o.summary + ": cannot open for writing");
-    js << summary.dump(2) << '\n';
-  }
+  if (!o.summary.empty()) kanegen::write_file_atomically(o.summary, summary.dump(2) + "\n");
 }
 
 }  // namespace

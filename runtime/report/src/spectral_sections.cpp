@@ -4,7 +4,10 @@
 #include <filesystem>
 #include <fstream>
 
+#include <fmt/format.h>
+
 #include "kanegen/report/csv_columns.h"
+#include "kanegen/report/json_file.h"
 
 namespace kanegen::report {
 namespace {
@@ -23,6 +26,30 @@ bool all_positive(const CsvColumns& c) {
   return true;
 }
 
+// a `kanegen spectral --summary` file: a JSON object whose "signals" hold "bands"
+bool is_band_summary(const std::filesystem::path& p) {
+  std::ifstream f(p);
+  std::string head((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  return head.find("\"signals\"") != std::string::npos && head.find("\"bands\"") != std::string::npos;
+}
+
+// one row per signal and band: power, mean and peak PSD, the peak's frequency, the transfer
+// function (dB) where there is a reference
+Json band_table(const std::filesystem::path& p) {
+  const Json j = read_json_file(p.string());
+  Json rows = Json::array();
+  if (j.contains("signals") && j["signals"].is_array())
+    for (const Json& s : j["signals"])
+      if (s.contains("bands") && s["bands"].is_array())
+        for (const Json& b : s["bands"]) {
+          Json band = {{"band_hz", fmt::format("{:g}-{:g}", number_at(b, "low_hz"), number_at(b, "high_hz"))}};
+          rows.push_back(Json::array({cell(s, "name"), cell(band, "band_hz"), cell(b, "power"), cell(b, "mean_psd"),
+                                      cell(b, "peak_psd"), cell(b, "peak_frequency_hz"), cell(b, "tf_db")}));
+        }
+  return table_item(p.filename().string() + ": bands",
+                    {"signal", "band (Hz)", "power", "mean PSD", "peak PSD", "peak (Hz)", "transfer (dB)"}, rows);
+}
+
 }  // namespace
 
 std::vector<Json> spectral_sections(const std::string& dir, const std::string& id) {
@@ -37,6 +64,11 @@ std::vector<Json> spectral_sections(const std::string& dir, const std::string& i
     for (std::size_t i = 1; i < c.names.size(); ++i) series.push_back({c.names[i], c.columns[i]});
     items.push_back(plot_item(p.filename().string(), "", "frequency (Hz)", c.columns[0], series, {}, all_positive(c)));
   }
+  std::vector<std::filesystem::path> summaries;
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    if (e.is_regular_file() && e.path().extension() == ".json" && is_band_summary(e.path())) summaries.push_back(e.path());
+  std::sort(summaries.begin(), summaries.end());
+  for (const auto& p : summaries) items.push_back(band_table(p));
   if (items.empty()) return {};
   return {section(id + "spectra", "Spectra", items)};
 }
