@@ -501,6 +501,8 @@ OutputSpec output_spec(const Element& e, const std::string& newtonian) {
   o.subtree = f.str("subtree");
   o.frame = f.str("frame", newtonian);
   o.components = components(f, e.name);
+  for (const char* key : {"point", "body", "bodies", "subtree", "frame"})
+    if (f.has(key)) o.key_loc[key] = f.loc(key);
   return o;
 }
 

@@ -755,19 +755,20 @@ class Builder {
             throw ModelError(o.loc, fmt::format("{}: unknown quantity '{}'", what, o.quantity));
           Output base;
           base.kind = k->second;
-          base.frame = frame_ref(o.frame, o.loc, what);
+          base.frame = frame_ref(o.frame, o.at("frame"), what);
           bool needs_point = k->second == K::point_position || k->second == K::point_velocity ||
                              k->second == K::point_acceleration;
           if (needs_point) {
             if (o.point.empty()) throw ModelError(o.loc, fmt::format("{}: '{}' needs a 'point'", what, o.quantity));
-            base.point = resolve_point_or_origin(o.point, o.loc);
+            base.point = resolve_point_or_origin(o.point, o.at("point"));
           }
           if (k->second == K::angular_velocity) {
             if (o.body.empty()) throw ModelError(o.loc, fmt::format("{}: 'angular_velocity' needs a 'body'", what));
-            base.frame_of = frame_ref(o.body, o.loc, what);
+            base.frame_of = frame_ref(o.body, o.at("body"), what);
           }
           base.bodies = selected_bodies(o, what);
-          if (k->second == K::angular_momentum && !o.point.empty()) base.about = resolve_point_or_origin(o.point, o.loc);
+          if (k->second == K::angular_momentum && !o.point.empty())
+            base.about = resolve_point_or_origin(o.point, o.at("point"));
           if (k->second == K::kinetic_energy || k->second == K::gravity_energy || k->second == K::elastic_energy) {
             base.name = o.name;
             add(base, o.loc);
@@ -801,13 +802,15 @@ class Builder {
     if (!o.body.empty() && o.quantity != "angular_velocity") names = {o.body};
     std::vector<int> out;
     for (const auto& n : names) {
-      if (!body_index_.count(n)) unknown_name(n, o.loc, fmt::format("{}: unknown body '{}'", what, n));
+      const SourceLoc& where = o.at(o.bodies.empty() ? "body" : "bodies");
+      if (!body_index_.count(n)) unknown_name(n, where, fmt::format("{}: unknown body '{}'", what, n));
       if (std::find(out.begin(), out.end(), body_index_[n]) != out.end())
-        throw ModelError(o.loc, fmt::format("{}: body '{}' listed twice", what, n));
+        throw ModelError(where, fmt::format("{}: body '{}' listed twice", what, n));
       out.push_back(body_index_[n]);
     }
     if (!o.subtree.empty()) {
-      if (!body_index_.count(o.subtree)) unknown_name(o.subtree, o.loc, fmt::format("{}: unknown body '{}'", what, o.subtree));
+      if (!body_index_.count(o.subtree))
+        unknown_name(o.subtree, o.at("subtree"), fmt::format("{}: unknown body '{}'", what, o.subtree));
       int root = sys_.bodies[body_index_[o.subtree]].frame;
       for (size_t b = 0; b < sys_.bodies.size(); ++b) {
         int f = sys_.bodies[b].frame;

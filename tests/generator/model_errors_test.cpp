@@ -99,7 +99,8 @@ TEST(ModelErrors, EveryIndependentErrorInOneRun) {
     EXPECT_NE(e.errors()[0].what_only().find("'sin': the name is reserved"), std::string::npos) << e.what();
     EXPECT_NE(e.errors()[1].what_only().find("body 'A' mass: cannot parse"), std::string::npos) << e.what();
     EXPECT_EQ(std::string(e.errors()[2].what()), "bad.toml:33:14: output 'o1': unknown symbol 'zz' in \"q1 * zz\"");
-    EXPECT_NE(e.errors()[3].what_only().find("unknown point or body 'P9'"), std::string::npos) << e.what();
+    // at the key that names it
+    EXPECT_EQ(std::string(e.errors()[3].what()), "bad.toml:38:9: unknown point or body 'P9'");
     // what() is every error, one line each
     const std::string all = e.what();
     EXPECT_EQ(std::count(all.begin(), all.end(), '\n'), 3) << all;

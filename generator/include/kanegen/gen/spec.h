@@ -6,6 +6,7 @@
 #pragma once
 
 #include <array>
+#include <map>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -188,6 +189,11 @@ struct OutputSpec {
   std::string subtree;              // or `subtree` (a body and all distal to it); none: all bodies
   std::vector<char> components;  // subset of x y z
   SourceLoc loc;
+  std::map<std::string, SourceLoc> key_loc;  // where each key given is
+  const SourceLoc& at(const std::string& key) const {
+    auto it = key_loc.find(key);
+    return it == key_loc.end() ? loc : it->second;
+  }
 };
 
 // a named subset of the outputs that the generated code can evaluate on its own (output_group_<name>:
