@@ -65,7 +65,7 @@ Case measure(const std::string& name, const std::string& toml, int repeats, cons
   c.operations = g.code.operations;
   c.intermediates = g.equations.intermediates.size();
   auto t0 = clock_type::now();
-  auto lib = cli::compile_and_load(g.code, g.system.name);
+  auto lib = cli::compile_and_load(g.code.source, g.system.name);
   c.compile_s = std::chrono::duration<double>(clock_type::now() - t0).count();
   Model m(lib->abi());
   Data d(m);

@@ -75,7 +75,7 @@ std::string runtime_include_dir() {
 
 }  // namespace
 
-std::shared_ptr<ModelLibrary> compile_and_load(const gen::GeneratedCode& code, const std::string& name) {
+std::shared_ptr<ModelLibrary> compile_and_load(const std::string& source, const std::string& name) {
   fs::path dir = cache_dir();
   std::error_code ec;
   if (fs::create_directories(dir, ec)) fs::permissions(dir, fs::perms::owner_all, fs::perm_options::replace, ec);
@@ -92,7 +92,7 @@ std::shared_ptr<ModelLibrary> compile_and_load(const gen::GeneratedCode& code, c
   const std::vector<std::string> flags = {"-O2", "-fno-math-errno", "-fPIC", "-shared", "-fvisibility=hidden",
                                           "-DKANEGEN_MODEL_SHARED"};
   // the key: the generated source, the compiler and its flags, and the interface header it includes
-  std::string key_text = code.source + "\n" + compiler;
+  std::string key_text = source + "\n" + compiler;
   for (const auto& f : flags) key_text += " " + f;
   {
     std::ifstream h(fs::path(include) / "kanegen" / "model_abi.h");
@@ -100,7 +100,8 @@ std::shared_ptr<ModelLibrary> compile_and_load(const gen::GeneratedCode& code, c
     ss << h.rdbuf();
     key_text += ss.str();
   }
-  fs::path so = dir / fmt::format("{}-{}.so", name, gen::text_hash(key_text));
+  const std::string key = gen::text_hash(key_text);
+  fs::path so = dir / fmt::format("{}-{}.so", name, key);
   // a library that no longer loads (truncated, other ABI) is built again
   if (fs::exists(so)) {
     try {
@@ -113,9 +114,9 @@ std::shared_ptr<ModelLibrary> compile_and_load(const gen::GeneratedCode& code, c
   }
   {
     // compile into a unique temporary, then rename: concurrent runs never see a partial library
-    std::string stem = fmt::format("{}-{}.{}", name, code.hash, getpid());
+    std::string stem = fmt::format("{}-{}.{}", name, key, getpid());
     fs::path src = dir / (stem + ".cpp"), tmp = dir / (stem + ".so"), log = dir / (stem + ".log");
-    kanegen::write_file_atomically(src.string(), code.source);
+    kanegen::write_file_atomically(src.string(), source);
     std::vector<std::string> argv = {compiler};
     argv.insert(argv.end(), flags.begin(), flags.end());
     for (const std::string& a : {"-I" + include, src.string(), std::string("-o"), tmp.string()}) argv.push_back(a);
@@ -138,9 +139,7 @@ RunnableModel make_runnable(gen::GeneratedModel generated) {
   RunnableModel r;
   r.generated = std::move(generated);
   // compiled once for all of the model file's values, which are given here
-  gen::GeneratedCode without_values = r.generated.code;
-  without_values.source = r.generated.code.source_without_values;
-  r.library = compile_and_load(without_values, r.generated.system.name);
+  r.library = compile_and_load(r.generated.code.source_without_values, r.generated.system.name);
   r.model = std::make_unique<Model>(r.library->abi());
   const gen::System& s = r.generated.system;
   r.model->set_values(s.p_defaults, s.q_initial, s.u_initial);

@@ -20,9 +20,9 @@ struct RunnableModel {
 // the cache folder: $KANEGEN_CACHE_DIR, else $XDG_CACHE_HOME/kanegen, else ~/.cache/kanegen
 std::string cache_dir();
 
-// compile generated code (if not cached) and load it; throws std::runtime_error with the
+// compile a generated source (if not cached) and load it; throws std::runtime_error with the
 // compiler's message on failure
-std::shared_ptr<ModelLibrary> compile_and_load(const gen::GeneratedCode& code, const std::string& name);
+std::shared_ptr<ModelLibrary> compile_and_load(const std::string& source, const std::string& name);
 
 // compile + load generated equations
 RunnableModel make_runnable(gen::GeneratedModel generated);

@@ -518,10 +518,14 @@ class KanesMethod {
   }
   // the bodies an output sums over
   std::vector<const Body*> bodies_of(const Output& o) const {
+    if (o.bodies.empty()) return all_bodies();
     std::vector<const Body*> out;
-    if (o.bodies.empty())
-      for (const Body& b : s_.bodies) out.push_back(&b);
     for (int b : o.bodies) out.push_back(&s_.bodies[b]);
+    return out;
+  }
+  std::vector<const Body*> all_bodies() const {
+    std::vector<const Body*> out;
+    for (const Body& b : s_.bodies) out.push_back(&b);
     return out;
   }
   Vec3 com(const std::vector<const Body*>& bodies, int which) {  // 0 position, 1 velocity, 2 acceleration
@@ -561,8 +565,8 @@ class KanesMethod {
     for (const TorsionalSpring& ts : s_.torsional_springs) v += ts.energy;
     return v;
   }
-  ex kinetic_energy() { return kinetic_energy(bodies_of(Output{})); }
-  ex gravity_energy() { return gravity_energy(bodies_of(Output{})); }
+  ex kinetic_energy() { return kinetic_energy(all_bodies()); }
+  ex gravity_energy() { return gravity_energy(all_bodies()); }
   // H about point `about` (-1: the bodies' mass centre): sum of m (r - r_about) x v + R I w
   Vec3 angular_momentum(const std::vector<const Body*>& bodies, int about) {
     Vec3 c = about >= 0 ? pk_[about].r : define(com(bodies, 0));

@@ -34,7 +34,7 @@ TEST(Codegen, DeterministicAcrossSymbolOrder) {
 // compiled code == GiNaC's numeric evaluation of the same equations, at random states
 void check_against_symbolic(const std::string& name) {
   GeneratedModel g = generate_model(model_path(name));
-  auto lib = cli::compile_and_load(g.code, g.system.name);
+  auto lib = cli::compile_and_load(g.code.source, g.system.name);
   Model m(lib->abi());
   Data d(m);
   std::mt19937 rng(42);
@@ -64,7 +64,7 @@ TEST(Codegen, UnrolledCholeskySolveMatchesDenseSolve) {
     std::string path = std::string(KANEGEN_SOURCE_DIR) + "/models/" +
                        (n.find('/') == std::string::npos ? n + "/" + n + ".toml" : n + ".toml");
     GeneratedModel g = generate_model(path);
-    auto lib = cli::compile_and_load(g.code, g.system.name);
+    auto lib = cli::compile_and_load(g.code.source, g.system.name);
     Model m(lib->abi());
     ASSERT_NE(m.abi().solve_mass_matrix, nullptr);
     Data d(m);
@@ -109,7 +109,7 @@ TEST(Codegen, UnrolledCholeskySolveMatchesDenseSolve) {
 // that lists outputs out of order and uses an expression output built from another output
 TEST(Codegen, OutputGroupsEqualTheFullOutputs) {
   auto check = [](const GeneratedModel& g, const char* group, int expect_n) {
-    auto lib = cli::compile_and_load(g.code, g.system.name);
+    auto lib = cli::compile_and_load(g.code.source, g.system.name);
     Model m(lib->abi());
     const int gi = m.output_group_index(group);
     ASSERT_GE(gi, 0) << group;
@@ -167,7 +167,7 @@ outputs = ["twice", "c_x"]
 // compiled code == symbolic evaluation for a model given as text
 void check_text_model(const std::string& text, const std::vector<double>& q, const std::vector<double>& u) {
   GeneratedModel g = generate_model_from_spec(load_model_spec_from_string(text, "text_model.toml"), "text_model.toml");
-  auto lib = cli::compile_and_load(g.code, g.system.name);
+  auto lib = cli::compile_and_load(g.code.source, g.system.name);
   Model m(lib->abi());
   Data d(m);
   std::vector<double> r(m.nr(), 0.0), p = m.default_parameters();

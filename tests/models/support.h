@@ -45,7 +45,7 @@ struct JitModel {
 inline JitModel jit_model(const std::string& toml, const std::string& name) {
   JitModel j;
   j.generated = gen::generate_model_from_spec(gen::load_model_spec_from_string(toml, name + ".toml"), name + ".toml");
-  j.library = cli::compile_and_load(j.generated.code, j.generated.system.name);
+  j.library = cli::compile_and_load(j.generated.code.source, j.generated.system.name);
   j.model = std::make_unique<Model>(j.library->abi());
   return j;
 }

@@ -26,28 +26,22 @@ bool all_positive(const CsvColumns& c) {
   return true;
 }
 
-// a `kanegen spectral --summary` file: a JSON object whose "signals" hold "bands"
-bool is_band_summary(const std::filesystem::path& p) {
+// the rows of a `kanegen spectral --summary` file (a JSON object whose "signals" hold "bands"),
+// one per signal and band: power, mean and peak PSD, the peak's frequency, the transfer function
+// (dB) where there is a reference; none for any other file
+Json band_rows(const std::filesystem::path& p) {
   std::ifstream f(p);
-  std::string head((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-  return head.find("\"signals\"") != std::string::npos && head.find("\"bands\"") != std::string::npos;
-}
-
-// one row per signal and band: power, mean and peak PSD, the peak's frequency, the transfer
-// function (dB) where there is a reference
-Json band_table(const std::filesystem::path& p) {
-  const Json j = read_json_file(p.string());
+  const Json j = Json::parse(f, nullptr, false);
   Json rows = Json::array();
-  if (j.contains("signals") && j["signals"].is_array())
-    for (const Json& s : j["signals"])
-      if (s.contains("bands") && s["bands"].is_array())
-        for (const Json& b : s["bands"]) {
-          Json band = {{"band_hz", fmt::format("{:g}-{:g}", number_at(b, "low_hz"), number_at(b, "high_hz"))}};
-          rows.push_back(Json::array({cell(s, "name"), cell(band, "band_hz"), cell(b, "power"), cell(b, "mean_psd"),
-                                      cell(b, "peak_psd"), cell(b, "peak_frequency_hz"), cell(b, "tf_db")}));
-        }
-  return table_item(p.filename().string() + ": bands",
-                    {"signal", "band (Hz)", "power", "mean PSD", "peak PSD", "peak (Hz)", "transfer (dB)"}, rows);
+  if (!j.is_object() || !j.contains("signals") || !j["signals"].is_array()) return rows;
+  for (const Json& s : j["signals"])
+    if (s.is_object() && s.contains("bands") && s["bands"].is_array())
+      for (const Json& b : s["bands"]) {
+        Json band = {{"band_hz", fmt::format("{:g}-{:g}", number_at(b, "low_hz"), number_at(b, "high_hz"))}};
+        rows.push_back(Json::array({cell(s, "name"), cell(band, "band_hz"), cell(b, "power"), cell(b, "mean_psd"),
+                                    cell(b, "peak_psd"), cell(b, "peak_frequency_hz"), cell(b, "tf_db")}));
+      }
+  return rows;
 }
 
 }  // namespace
@@ -66,9 +60,15 @@ std::vector<Json> spectral_sections(const std::string& dir, const std::string& i
   }
   std::vector<std::filesystem::path> summaries;
   for (const auto& e : std::filesystem::directory_iterator(dir))
-    if (e.is_regular_file() && e.path().extension() == ".json" && is_band_summary(e.path())) summaries.push_back(e.path());
+    if (e.is_regular_file() && e.path().extension() == ".json") summaries.push_back(e.path());
   std::sort(summaries.begin(), summaries.end());
-  for (const auto& p : summaries) items.push_back(band_table(p));
+  for (const auto& p : summaries) {
+    Json rows = band_rows(p);
+    if (!rows.empty())
+      items.push_back(table_item(p.filename().string() + ": bands",
+                                 {"signal", "band (Hz)", "power", "mean PSD", "peak PSD", "peak (Hz)", "transfer (dB)"},
+                                 rows));
+  }
   if (items.empty()) return {};
   return {section(id + "spectra", "Spectra", items)};
 }
