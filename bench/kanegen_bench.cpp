@@ -38,8 +38,9 @@ struct Case {
   long sim_rhs_evaluations = 0, sim_steps = 0, sim_jacobians = 0, sim_newton = 0;
   long sim_peak_kib = -1, sim_batch2_peak_kib = -1;  // memory added at the peak: one run, two threads
   double derive_emit_s = 0, derive_s = 0, emit_s = 0, compile_s = 0;
-  double rhs_ns = 0, mf_ns = 0;
+  double rhs_ns = 0, mf_ns = 0, jacobian_ns = 0, differentiate_s = 0;
   size_t operations = 0, intermediates = 0;
+  double contact_time_s = 0, jump_height_m = 0;  // whole simulations
 };
 
 // best of `repeats` generations (the first one also warms GiNaC's caches); the model is the text
@@ -58,6 +59,7 @@ Case measure(const std::string& name, const std::string& toml, int repeats, cons
     if (s < best) {
       best = s;
       c.derive_s = g.derive_seconds;
+      c.differentiate_s = g.differentiate_seconds;
       c.emit_s = g.emit_seconds;
     }
   }
@@ -109,6 +111,11 @@ Case measure(const std::string& name, const std::string& toml, int repeats, cons
     m.abi().mass_matrix_forcing(0, qs[s].data(), us[s].data(), r.data(), p.data(), d.M.data(), d.F.data());
     sink = sink + d.F[0];
   });
+  // the generated derivatives (forcing and kinematics) at u' = M^-1 F
+  c.jacobian_ns = time_ns([&](int s) {
+    equation_derivatives(m, d, 0, qs[s].data(), us[s].data(), r.data(), p.data());
+    sink = sink + d.dR_dq(0, 0);
+  });
   return c;
 }
 
@@ -136,14 +143,19 @@ long peak_memory_added_kib(const std::function<void()>& run) {
   return before < 0 || peak < 0 ? -1 : peak - before;
 }
 
-// one whole drop-jump simulation (touchdown to take-off) of a thesis scenario, best of `repeats`:
-// the scenario simulation, or (reference) the reference driver of tests/reference on the same data
-// and trajectory
-Case measure_simulation(const std::string& name, const kanegen::Model& m, const std::string& scenario, bool reference,
+// how a whole simulation is run: the scenario (its Newton matrices from the analytic Jacobian, or
+// from difference quotients), or the reference driver of tests/reference on the same data
+enum class Driver { analytic, difference_quotient, reference };
+
+// one whole drop-jump simulation (touchdown to take-off) of a thesis scenario, best of `repeats`
+Case measure_simulation(const std::string& name, const kanegen::Model& m, const std::string& scenario, Driver driver,
                         int repeats) {
   using namespace kanegen;
+  const bool reference = driver == Driver::reference;
   const simulate::ScenarioFile file = simulate::ScenarioFile::load(std::string(KANEGEN_SOURCE_DIR) + "/examples/thesis/" + scenario);
-  const simulate::Simulation sim = simulate::resolve_simulation(file, m);
+  simulate::Simulation sim = simulate::resolve_simulation(file, m);
+  if (driver == Driver::difference_quotient)
+    sim.integrator.jacobian = simulate::IntegratorSpec::Jacobian::difference_quotient;
   const legacy::DropJumpSetup setup = legacy::setup_of(sim, true);
   Case c;
   c.name = name;
@@ -159,6 +171,8 @@ Case measure_simulation(const std::string& name, const kanegen::Model& m, const 
     } else {
       const auto r = simulate::simulate(sim, simulate::initial_state(sim));
       rhs = r.rhs_evaluations, steps = r.steps, jac = r.jacobians, newton = r.newton_iterations;
+      c.contact_time_s = r.contact_time_s;
+      c.jump_height_m = r.jump_height_m;
     }
     c.sim_ms = std::min(c.sim_ms, std::chrono::duration<double, std::milli>(clock_type::now() - t0).count());
     c.sim_rhs_evaluations = rhs;
@@ -189,6 +203,7 @@ int main(int argc, char** argv) {
   std::string json;
   std::vector<int> chains = {3, 5, 10, 15, 20, 25, 30};
   bool floating = true, derive = true;
+  std::string only_simulation;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
     if (a == "--json" && i + 1 < argc) {
@@ -202,8 +217,13 @@ int main(int argc, char** argv) {
     } else if (a == "--simulations-only") {
       chains.clear();
       floating = derive = false;
+    } else if (a == "--simulation" && i + 1 < argc) {
+      only_simulation = argv[++i];
+      chains.clear();
+      floating = derive = false;
     } else {
-      std::fprintf(stderr, "usage: kanegen_bench [--json FILE] [--chains 3,5,...] [--no-floating] [--simulations-only]\n");
+      std::fprintf(stderr, "usage: kanegen_bench [--json FILE] [--chains 3,5,...] [--no-floating] [--simulations-only] "
+                           "[--simulation NAME]\n");
       return 2;
     }
   }
@@ -224,22 +244,36 @@ int main(int argc, char** argv) {
   }
   // whole drop-jump simulations
   kanegen::Model compliant(kanegen_model_drop_jump_compliant()), pin(kanegen_model_drop_jump_pin());
-  cases.push_back(measure_simulation("drop_jump_compliant_sim", compliant, "drop_jump.toml", false, 5));
-  cases.push_back(measure_simulation("drop_jump_compliant_reference", compliant, "drop_jump.toml", true, 5));
-  cases.push_back(measure_simulation("drop_jump_pin_sim", pin, "drop_jump_pin.toml", false, 5));
-  cases.push_back(measure_simulation("drop_jump_pin_reference", pin, "drop_jump_pin.toml", true, 5));
-  fmt::print("{:<24} {:>4} {:>14} {:>10} {:>10} {:>10} {:>9} {:>9} {:>10}\n", "case", "dof", "derive+emit s",
-             "derive s", "emit s", "compile s", "ops", "M,F ns", "rhs ns");
+  struct SimulationCase {
+    const char* name;
+    const kanegen::Model* model;
+    const char* scenario;
+    Driver driver;
+  };
+  const SimulationCase simulations[] = {
+      {"drop_jump_compliant_sim", &compliant, "drop_jump.toml", Driver::analytic},
+      {"drop_jump_compliant_dq", &compliant, "drop_jump.toml", Driver::difference_quotient},
+      {"drop_jump_compliant_reference", &compliant, "drop_jump.toml", Driver::reference},
+      {"drop_jump_pin_sim", &pin, "drop_jump_pin.toml", Driver::analytic},
+      {"drop_jump_pin_dq", &pin, "drop_jump_pin.toml", Driver::difference_quotient},
+      {"drop_jump_pin_reference", &pin, "drop_jump_pin.toml", Driver::reference}};
+  for (const SimulationCase& sc : simulations)
+    if (only_simulation.empty() || only_simulation == sc.name)
+      cases.push_back(measure_simulation(sc.name, *sc.model, sc.scenario, sc.driver, 5));
+  fmt::print("{:<24} {:>4} {:>14} {:>10} {:>10} {:>10} {:>10} {:>9} {:>9} {:>10} {:>10}\n", "case", "dof",
+             "derive+emit s", "derive s", "diff s", "emit s", "compile s", "ops", "M,F ns", "rhs ns", "jac ns");
   for (const auto& c : cases) {
     if (c.sim_ms >= 0) {
       fmt::print("{:<24} {:>4}   simulation touchdown to take-off: {:.2f} ms, {} RHS evaluations, {} steps, {} "
-                 "Jacobians, {} Newton iterations; memory added at the peak {} KiB, two threads at once {} KiB\n",
+                 "Jacobians, {} Newton iterations; memory added at the peak {} KiB, two threads at once {} KiB; "
+                 "contact time {:.9f} s, jump height {:.9f} m\n",
                  c.name, c.dof, c.sim_ms, c.sim_rhs_evaluations, c.sim_steps, c.sim_jacobians, c.sim_newton,
-                 c.sim_peak_kib, c.sim_batch2_peak_kib);
+                 c.sim_peak_kib, c.sim_batch2_peak_kib, c.contact_time_s, c.jump_height_m);
       continue;
     }
-    fmt::print("{:<24} {:>4} {:>14.4f} {:>10.4f} {:>10.4f} {:>10.2f} {:>9} {:>9.0f} {:>10.0f}\n", c.name, c.dof,
-               c.derive_emit_s, c.derive_s, c.emit_s, c.compile_s, c.operations, c.mf_ns, c.rhs_ns);
+    fmt::print("{:<24} {:>4} {:>14.4f} {:>10.4f} {:>10.4f} {:>10.4f} {:>10.2f} {:>9} {:>9.0f} {:>10.0f} {:>10.0f}\n",
+               c.name, c.dof, c.derive_emit_s, c.derive_s, c.differentiate_s, c.emit_s, c.compile_s, c.operations,
+               c.mf_ns, c.rhs_ns, c.jacobian_ns);
   }
   if (!json.empty()) {
     std::string s = "{\"cases\": [";
@@ -247,14 +281,17 @@ int main(int argc, char** argv) {
       const auto& c = cases[i];
       if (c.sim_ms >= 0) {
         s += fmt::format("{}\n  {{\"name\": \"{}\", \"dof\": {}, \"sim_ms\": {:.6g}, \"rhs_evaluations\": {}, "
-                         "\"peak_kib\": {}, \"batch2_peak_kib\": {}}}",
+                         "\"peak_kib\": {}, \"batch2_peak_kib\": {}, \"contact_time_s\": {:.17g}, "
+                         "\"jump_height_m\": {:.17g}}}",
                          i ? "," : "", c.name, c.dof, c.sim_ms, c.sim_rhs_evaluations, c.sim_peak_kib,
-                         c.sim_batch2_peak_kib);
+                         c.sim_batch2_peak_kib, c.contact_time_s, c.jump_height_m);
         continue;
       }
       s += fmt::format("{}\n  {{\"name\": \"{}\", \"dof\": {}, \"derive_emit_s\": {:.6g}, \"rhs_ns\": {:.6g}, "
-                       "\"mass_forcing_ns\": {:.6g}, \"compile_s\": {:.4g}, \"operations\": {}}}",
-                       i ? "," : "", c.name, c.dof, c.derive_emit_s, c.rhs_ns, c.mf_ns, c.compile_s, c.operations);
+                       "\"mass_forcing_ns\": {:.6g}, \"jacobian_ns\": {:.6g}, \"differentiate_s\": {:.6g}, "
+                       "\"compile_s\": {:.4g}, \"operations\": {}}}",
+                       i ? "," : "", c.name, c.dof, c.derive_emit_s, c.rhs_ns, c.mf_ns, c.jacobian_ns, c.differentiate_s,
+                       c.compile_s, c.operations);
     }
     s += "\n]}\n";
     FILE* f = std::fopen(json.c_str(), "w");

@@ -4,6 +4,8 @@ add_library(kanegen_generator
   src/system.cpp
   src/expression_syntax.cpp
   src/kane.cpp
+  src/derivatives.cpp
+  src/derivative_functions.cpp
   src/codegen.cpp
   src/pipeline.cpp
   src/autolev/lexer.cpp

@@ -8,13 +8,16 @@
 //   r (1): F_ext
 //   p (4): m k c g
 //   y (6): block_x acceleration kinetic_energy gravity_energy spring_energy energy
-// source hash: 8d871d0fe55cbd5e
+// source hash: 30aee9ac32d417b1
 
 #include <cmath>
 
 #include "kanegen/model_abi.h"
 
 namespace {
+
+// sign(x): the derivative of |x|
+[[maybe_unused]] inline double kg_sign(double x) { return x > 0 ? 1.0 : x < 0 ? -1.0 : 0.0; }
 
 // M (nu*nu, row-major) and F (nu)
 void mass_matrix_forcing(double t, const double* kg_q, const double* kg_u, const double* kg_r,
@@ -44,15 +47,15 @@ void kinematics(double t, const double* kg_q, const double* kg_u, const double* 
   kg_qdot[0] = v;
 }
 
-// solve M x = b in place (x (nu) holds b), unrolled Cholesky; 1 when M is not positive definite
+// solve M x = b in place (x (nu) holds b), unrolled L D L^T; 1 when M is not positive definite
 int solve_mass_matrix(const double* kg_M, double* kg_x) {
   // 1 x 1 in minimum-degree order, 0 of 0 entries below the diagonal non-zero after fill-in
   const double d0 = kg_M[0];
   if (!(d0 > 0.0)) return 1;
-  const double v0 = 1.0/std::sqrt(d0);
-  const double y0 = (kg_x[0])*v0;
-  const double w0 = (y0)*v0;
-  kg_x[0] = w0;
+  const double v0 = 1.0/d0;
+  const double y0 = kg_x[0];
+  const double x0 = y0*v0;
+  kg_x[0] = x0;
   return 0;
 }
 
@@ -75,6 +78,46 @@ void outputs(double t, const double* kg_q, const double* kg_u, const double* kg_
   kg_y[5] = 0.5*(z1 + z0);
 }
 
+// dR_dq: columns 0 to 0
+void forcing_jacobian_0(double t, const double* kg_q, const double* kg_u, const double* kg_udot, const double* kg_r,
+    const double* kg_p, double* kg_dR_dq, double* kg_dF_du, double* kg_dF_dr) {
+  (void)t; (void)kg_q; (void)kg_u; (void)kg_udot; (void)kg_r; (void)kg_p; (void)kg_dR_dq; (void)kg_dF_du; (void)kg_dF_dr;
+  const double k = kg_p[1];
+  kg_dR_dq[0] = -k;
+}
+
+// dF_du: columns 0 to 0
+void forcing_jacobian_1(double t, const double* kg_q, const double* kg_u, const double* kg_udot, const double* kg_r,
+    const double* kg_p, double* kg_dR_dq, double* kg_dF_du, double* kg_dF_dr) {
+  (void)t; (void)kg_q; (void)kg_u; (void)kg_udot; (void)kg_r; (void)kg_p; (void)kg_dR_dq; (void)kg_dF_du; (void)kg_dF_dr;
+  const double c = kg_p[2];
+  kg_dF_du[0] = -c;
+}
+
+// dF_dr: columns 0 to 0
+void forcing_jacobian_2(double t, const double* kg_q, const double* kg_u, const double* kg_udot, const double* kg_r,
+    const double* kg_p, double* kg_dR_dq, double* kg_dF_du, double* kg_dF_dr) {
+  (void)t; (void)kg_q; (void)kg_u; (void)kg_udot; (void)kg_r; (void)kg_p; (void)kg_dR_dq; (void)kg_dF_du; (void)kg_dF_dr;
+  kg_dF_dr[0] = 1.0;
+}
+
+// with R = F - M u': dR/dq (nu*nq), dF/du (nu*nu), dF/dr (nu*nr), row-major
+void forcing_jacobian(double t, const double* kg_q, const double* kg_u, const double* kg_udot, const double* kg_r,
+    const double* kg_p, double* kg_dR_dq, double* kg_dF_du, double* kg_dF_dr) {
+  (void)t; (void)kg_q; (void)kg_u; (void)kg_udot; (void)kg_r; (void)kg_p; (void)kg_dR_dq; (void)kg_dF_du; (void)kg_dF_dr;
+  forcing_jacobian_0(t, kg_q, kg_u, kg_udot, kg_r, kg_p, kg_dR_dq, kg_dF_du, kg_dF_dr);
+  forcing_jacobian_1(t, kg_q, kg_u, kg_udot, kg_r, kg_p, kg_dR_dq, kg_dF_du, kg_dF_dr);
+  forcing_jacobian_2(t, kg_q, kg_u, kg_udot, kg_r, kg_p, kg_dR_dq, kg_dF_du, kg_dF_dr);
+}
+
+// dG/dq (nq*nq), dG/du (nq*nu), row-major
+void kinematics_jacobian(double t, const double* kg_q, const double* kg_u, const double* kg_p,
+                         double* kg_dG_dq, double* kg_dG_du) {
+  (void)t; (void)kg_q; (void)kg_u; (void)kg_p; (void)kg_dG_dq; (void)kg_dG_du;
+  kg_dG_dq[0] = 0.0;
+  kg_dG_du[0] = 1.0;
+}
+
 const char* const q_names[] = {"x"};
 const char* const u_names[] = {"v"};
 const char* const input_names[] = {"F_ext"};
@@ -86,12 +129,13 @@ const double q_initial[] = {0.10000000000000001};
 const double u_initial[] = {0};
 
 const kanegen_model_abi model_abi = {
-    KANEGEN_MODEL_ABI_VERSION, "mass_spring_damper", "models/mass_spring_damper/mass_spring_damper.toml", "8d871d0fe55cbd5e",
+    KANEGEN_MODEL_ABI_VERSION, "mass_spring_damper", "models/mass_spring_damper/mass_spring_damper.toml", "30aee9ac32d417b1",
     1, 1, 1, 4, 6,
     q_names, u_names, input_names, parameter_names, parameter_units, parameter_defaults, output_names,
     q_initial, u_initial, 1,
     mass_matrix_forcing, mass_matrix, kinematics, outputs, solve_mass_matrix,
     0, nullptr,
+    forcing_jacobian, kinematics_jacobian,
 };
 
 }  // namespace

@@ -8,13 +8,16 @@
 //   r (0):
 //   p (3): m l g
 //   y (5): bob_x bob_y kinetic_energy gravity_energy energy
-// source hash: 1d26db0f993b5aa5
+// source hash: c05f2ad7fd6e1701
 
 #include <cmath>
 
 #include "kanegen/model_abi.h"
 
 namespace {
+
+// sign(x): the derivative of |x|
+[[maybe_unused]] inline double kg_sign(double x) { return x > 0 ? 1.0 : x < 0 ? -1.0 : 0.0; }
 
 // M (nu*nu, row-major) and F (nu)
 void mass_matrix_forcing(double t, const double* kg_q, const double* kg_u, const double* kg_r,
@@ -47,15 +50,15 @@ void kinematics(double t, const double* kg_q, const double* kg_u, const double* 
   kg_qdot[0] = u1;
 }
 
-// solve M x = b in place (x (nu) holds b), unrolled Cholesky; 1 when M is not positive definite
+// solve M x = b in place (x (nu) holds b), unrolled L D L^T; 1 when M is not positive definite
 int solve_mass_matrix(const double* kg_M, double* kg_x) {
   // 1 x 1 in minimum-degree order, 0 of 0 entries below the diagonal non-zero after fill-in
   const double d0 = kg_M[0];
   if (!(d0 > 0.0)) return 1;
-  const double v0 = 1.0/std::sqrt(d0);
-  const double y0 = (kg_x[0])*v0;
-  const double w0 = (y0)*v0;
-  kg_x[0] = w0;
+  const double v0 = 1.0/d0;
+  const double y0 = kg_x[0];
+  const double x0 = y0*v0;
+  kg_x[0] = x0;
   return 0;
 }
 
@@ -82,6 +85,53 @@ void outputs(double t, const double* kg_q, const double* kg_u, const double* kg_
   kg_y[4] = 0.5*(z5 - 2.0*z6);
 }
 
+// dR_dq: columns 0 to 0
+void forcing_jacobian_0(double t, const double* kg_q, const double* kg_u, const double* kg_udot, const double* kg_r,
+    const double* kg_p, double* kg_dR_dq, double* kg_dF_du, double* kg_dF_dr) {
+  (void)t; (void)kg_q; (void)kg_u; (void)kg_udot; (void)kg_r; (void)kg_p; (void)kg_dR_dq; (void)kg_dF_du; (void)kg_dF_dr;
+  const double q1 = kg_q[0];
+  const double u1 = kg_u[0];
+  const double u1_dot = kg_udot[0];
+  const double m = kg_p[0];
+  const double l = kg_p[1];
+  const double g = kg_p[2];
+  const double z0 = std::sin(q1);
+  const double z1 = u1*u1*l;
+  const double z2 = z0*l;
+  const double z3 = std::cos(q1);
+  const double z4 = l*z3;
+  kg_dR_dq[0] = ((z0*z1)*m)*z2 - z2*((z0*u1*u1*l)*m) - (g*m + (u1*u1*l*z3)*m)*z4 + z4*((z1*z3)*m) + 2.0*((z4*m)*z2 - (z2*m)*z4)*u1_dot;
+}
+
+// dF_du: columns 0 to 0
+void forcing_jacobian_1(double t, const double* kg_q, const double* kg_u, const double* kg_udot, const double* kg_r,
+    const double* kg_p, double* kg_dR_dq, double* kg_dF_du, double* kg_dF_dr) {
+  (void)t; (void)kg_q; (void)kg_u; (void)kg_udot; (void)kg_r; (void)kg_p; (void)kg_dR_dq; (void)kg_dF_du; (void)kg_dF_dr;
+  const double q1 = kg_q[0];
+  const double u1 = kg_u[0];
+  const double m = kg_p[0];
+  const double l = kg_p[1];
+  const double z0 = std::sin(q1);
+  const double z1 = std::cos(q1);
+  kg_dF_du[0] = 2.0*(((z0*u1*l)*m)*(l*z1) - ((u1*l*z1)*m)*(z0*l));
+}
+
+// with R = F - M u': dR/dq (nu*nq), dF/du (nu*nu), dF/dr (nu*nr), row-major
+void forcing_jacobian(double t, const double* kg_q, const double* kg_u, const double* kg_udot, const double* kg_r,
+    const double* kg_p, double* kg_dR_dq, double* kg_dF_du, double* kg_dF_dr) {
+  (void)t; (void)kg_q; (void)kg_u; (void)kg_udot; (void)kg_r; (void)kg_p; (void)kg_dR_dq; (void)kg_dF_du; (void)kg_dF_dr;
+  forcing_jacobian_0(t, kg_q, kg_u, kg_udot, kg_r, kg_p, kg_dR_dq, kg_dF_du, kg_dF_dr);
+  forcing_jacobian_1(t, kg_q, kg_u, kg_udot, kg_r, kg_p, kg_dR_dq, kg_dF_du, kg_dF_dr);
+}
+
+// dG/dq (nq*nq), dG/du (nq*nu), row-major
+void kinematics_jacobian(double t, const double* kg_q, const double* kg_u, const double* kg_p,
+                         double* kg_dG_dq, double* kg_dG_du) {
+  (void)t; (void)kg_q; (void)kg_u; (void)kg_p; (void)kg_dG_dq; (void)kg_dG_du;
+  kg_dG_dq[0] = 0.0;
+  kg_dG_du[0] = 1.0;
+}
+
 const char* const q_names[] = {"q1"};
 const char* const u_names[] = {"u1"};
 const char* const* const input_names = nullptr;
@@ -93,12 +143,13 @@ const double q_initial[] = {0.5};
 const double u_initial[] = {0};
 
 const kanegen_model_abi model_abi = {
-    KANEGEN_MODEL_ABI_VERSION, "pendulum", "models/pendulum/pendulum.toml", "1d26db0f993b5aa5",
+    KANEGEN_MODEL_ABI_VERSION, "pendulum", "models/pendulum/pendulum.toml", "c05f2ad7fd6e1701",
     1, 1, 0, 3, 5,
     q_names, u_names, input_names, parameter_names, parameter_units, parameter_defaults, output_names,
     q_initial, u_initial, 0,
     mass_matrix_forcing, mass_matrix, kinematics, outputs, solve_mass_matrix,
     0, nullptr,
+    forcing_jacobian, kinematics_jacobian,
 };
 
 }  // namespace

@@ -25,9 +25,11 @@ void add_generate_command(CLI::App& app) {
     gen::GeneratedModel g = gen::generate_model(o->model, o->source_root, o->name);
     gen::write_generated(g, o->out_dir, o->depfile);
     if (o->stats)
-      fmt::print("{}: nq={} nu={} intermediates={} operations={} derive={:.3f}s emit={:.3f}s\n", g.system.name,
-                 g.system.q.size(), g.system.u.size(), g.equations.intermediates.size(), g.code.operations,
-                 g.derive_seconds, g.emit_seconds);
+      fmt::print("{}: nq={} nu={} intermediates={} derivative intermediates={} operations={} derive={:.3f}s "
+                 "differentiate={:.3f}s emit={:.3f}s\n",
+                 g.system.name, g.system.q.size(), g.system.u.size(), g.equations.intermediates.size(),
+                 g.derivatives.intermediates.size(), g.code.operations, g.derive_seconds, g.differentiate_seconds,
+                 g.emit_seconds);
   });
 }
 

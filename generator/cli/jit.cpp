@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -73,6 +74,32 @@ std::string runtime_include_dir() {
   return KANEGEN_RUNTIME_INCLUDE_DIR;
 }
 
+// this machine's processor (model name and instruction-set flags of /proc/cpuinfo), for the cache
+// key of code compiled with -march=native; empty where unknown (then the code is built for the
+// compiler's default target)
+std::string cpu_identity() {
+  static const std::string id = [] {
+    std::ifstream in("/proc/cpuinfo");
+    std::string model, flags;
+    for (std::string line; std::getline(in, line) && (model.empty() || flags.empty());) {
+      if (model.empty() && line.rfind("model name", 0) == 0) model = line;
+      if (flags.empty() && line.rfind("flags", 0) == 0) flags = line;
+    }
+    return model.empty() || flags.empty() ? std::string() : model + "\n" + flags;
+  }();
+  return id;
+}
+
+// the generated code's compiler flags: for this processor's instruction set (SIMD, FMA) unless
+// KANEGEN_JIT_NATIVE=0 or the processor is unknown
+std::vector<std::string> model_flags() {
+  std::vector<std::string> flags = {"-O2", "-fno-math-errno", "-fPIC", "-shared", "-fvisibility=hidden",
+                                    "-DKANEGEN_MODEL_SHARED"};
+  const char* native = std::getenv("KANEGEN_JIT_NATIVE");
+  if (!(native && std::string(native) == "0") && !cpu_identity().empty()) flags.push_back("-march=native");
+  return flags;
+}
+
 }  // namespace
 
 std::shared_ptr<ModelLibrary> compile_and_load(const std::string& source, const std::string& name) {
@@ -89,11 +116,12 @@ std::shared_ptr<ModelLibrary> compile_and_load(const std::string& source, const 
   const char* inc = std::getenv("KANEGEN_INCLUDE_DIR");
   const std::string compiler = cxx && *cxx ? cxx : KANEGEN_JIT_CXX;
   const std::string include = inc && *inc ? inc : runtime_include_dir();
-  const std::vector<std::string> flags = {"-O2", "-fno-math-errno", "-fPIC", "-shared", "-fvisibility=hidden",
-                                          "-DKANEGEN_MODEL_SHARED"};
-  // the key: the generated source, the compiler and its flags, and the interface header it includes
+  const std::vector<std::string> flags = model_flags();
+  // the key: the generated source, the compiler and its flags (with -march=native, the processor),
+  // and the interface header it includes
   std::string key_text = source + "\n" + compiler;
   for (const auto& f : flags) key_text += " " + f;
+  if (std::find(flags.begin(), flags.end(), "-march=native") != flags.end()) key_text += "\n" + cpu_identity();
   {
     std::ifstream h(fs::path(include) / "kanegen" / "model_abi.h");
     std::stringstream ss;

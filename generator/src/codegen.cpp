@@ -398,7 +398,7 @@ class Printer {
             {"sin", "std::sin"},   {"cos", "std::cos"},   {"tan", "std::tan"},   {"exp", "std::exp"},
             {"log", "std::log"},   {"asin", "std::asin"}, {"acos", "std::acos"}, {"atan", "std::atan"},
             {"atan2", "std::atan2"}, {"sinh", "std::sinh"}, {"cosh", "std::cosh"}, {"tanh", "std::tanh"},
-            {"abs", "std::fabs"}};
+            {"abs", "std::fabs"}, {"kg_abs", "std::fabs"}, {"kg_sign", "kg_sign"}};
         auto it = names.find(n.name);
         if (it == names.end()) throw std::runtime_error("codegen: function '" + n.name + "' has no C++ form");
         ++ops_;
@@ -475,7 +475,7 @@ std::string double_array(const std::string& name, const std::vector<double>& v) 
   return s + "};\n";
 }
 
-// M x = b by Cholesky, unrolled over the structural non-zeros of M and their fill-in: the
+// M x = b by an L D L^T factorisation, unrolled over the structural non-zeros of M and their fill-in: the
 // elimination pattern is known when the equations are, so the factorisation is straight-line code
 // with no loop, index or zero test, and a tree's branches (zero blocks of M) cost nothing.
 // Numeric, not symbolic: nothing is inverted in closed form.
@@ -537,51 +537,56 @@ std::string cholesky_solve(const std::vector<ex>& M, size_t n, size_t* ops) {
     for (size_t i = j + 1; i < n; ++i)
       if (!nz[i][j])
         for (size_t k = 0; k < j && !nz[i][j]; ++k) nz[i][j] = nz[i][k] && nz[j][k];
+  // L D L^T without square roots: w_ij = L_ij d_j, then L_ij = w_ij / d_j (one reciprocal per
+  // pivot on the critical path instead of a square root and a reciprocal)
   std::string o;
   size_t count = 0, entries = 0;
   auto L = [](size_t i, size_t j) { return fmt::format("l{}_{}", i, j); };
+  auto W = [](size_t i, size_t j) { return fmt::format("w{}_{}", i, j); };
   for (size_t j = 0; j < n; ++j) {
-    // diagonal
+    // pivot d_j = M_jj - sum_k w_jk L_jk
     std::vector<std::string> p;
     for (size_t k = 0; k < j; ++k)
-      if (nz[j][k]) p.push_back(L(j, k) + "*" + L(j, k));
+      if (nz[j][k]) p.push_back(W(j, k) + "*" + L(j, k));
     o += fmt::format("  const double d{} = {};\n  if (!(d{} > 0.0)) return 1;\n", j,
                      minus_sum(fmt::format("kg_M[{}]", Mp(j, j)), p, &count), j);
-    o += fmt::format("  const double v{} = 1.0/std::sqrt(d{});\n", j, j);
-    count += 2;
-    // column below the diagonal
+    o += fmt::format("  const double v{} = 1.0/d{};\n", j, j);
+    ++count;
+    // the column below it: w_ij = M_ij - sum_k w_ik L_jk, L_ij = w_ij / d_j
     for (size_t i = j + 1; i < n; ++i) {
       if (!nz[i][j]) continue;
       ++entries;
       std::vector<std::string> q;
       for (size_t k = 0; k < j; ++k)
-        if (nz[i][k] && nz[j][k]) q.push_back(L(i, k) + "*" + L(j, k));
+        if (nz[i][k] && nz[j][k]) q.push_back(W(i, k) + "*" + L(j, k));
       std::string e = M[Mp(i, j)].is_zero() ? std::string("0.0") : fmt::format("kg_M[{}]", Mp(i, j));
-      o += fmt::format("  const double {} = ({})*v{};\n", L(i, j), minus_sum(e, q, &count), j);
+      o += fmt::format("  const double {} = {};\n  const double {} = {}*v{};\n", W(i, j), minus_sum(e, q, &count),
+                       L(i, j), W(i, j), j);
       ++count;
     }
   }
-  // forward and back substitution (in the permuted order)
+  // L y = P b, z = D^-1 y, L^T x' = z, x = P^T x'
   for (size_t i = 0; i < n; ++i) {
     std::vector<std::string> p;
     for (size_t k = 0; k < i; ++k)
       if (nz[i][k]) p.push_back(fmt::format("{}*y{}", L(i, k), k));
-    o += fmt::format("  const double y{} = ({})*v{};\n", i, minus_sum(fmt::format("kg_x[{}]", perm[i]), p, &count),
-                     i);
-    ++count;
+    o += fmt::format("  const double y{} = {};\n", i, minus_sum(fmt::format("kg_x[{}]", perm[i]), p, &count));
   }
   for (size_t i = n; i-- > 0;) {
     std::vector<std::string> p;
     for (size_t k = i + 1; k < n; ++k)
-      if (nz[k][i]) p.push_back(fmt::format("{}*w{}", L(k, i), k));
-    o += fmt::format("  const double w{} = ({})*v{};\n", i, minus_sum(fmt::format("y{}", i), p, &count), i);
+      if (nz[k][i]) p.push_back(fmt::format("{}*x{}", L(k, i), k));
+    o += fmt::format("  const double x{} = {};\n", i, minus_sum(fmt::format("y{}*v{}", i, i), p, &count));
     ++count;
   }
-  for (size_t i = 0; i < n; ++i) o += fmt::format("  kg_x[{}] = w{};\n", perm[i], i);
+  for (size_t i = 0; i < n; ++i) o += fmt::format("  kg_x[{}] = x{};\n", perm[i], i);
   *ops += count;
   return fmt::format("  // {} x {} in minimum-degree order, {} of {} entries below the diagonal non-zero after "
                      "fill-in\n", n, n, entries, n * (n - 1) / 2) + o;
 }
+
+// columns of a forcing derivative per emitted function
+constexpr size_t kJacobianColumnsPerPart = 6;
 
 struct Target {
   std::string lhs;
@@ -591,8 +596,9 @@ struct Target {
 
 class Emitter {
  public:
-  Emitter(const System& s, const Equations& eq) : s_(s), eq_(eq) {
+  Emitter(const System& s, const Equations& eq, const EquationDerivatives& d) : s_(s), eq_(eq), d_(d) {
     for (const auto& z : eq.intermediates) defs_.emplace(z.sym, z.def);
+    for (const auto& z : d.intermediates) defs_.emplace(z.sym, z.def);
     // leaf symbols -> how the generated code names them
     leaf_["t"] = "t";
     for (size_t i = 0; i < s.q.size(); ++i) leaf_[s.q_names[i]] = local_name(s.q_names[i]);
@@ -634,6 +640,66 @@ class Emitter {
     for (const auto& t : targets)
       for (const auto& a : t.also) post += fmt::format("  {} = {};\n", a, t.lhs);
     return pre + pr.body() + post;
+  }
+
+  // row-major matrix targets kg_<name>[i] = values[i]
+  static std::vector<Target> matrix_targets(const std::string& name, const std::vector<ex>& values) {
+    std::vector<Target> t;
+    for (size_t i = 0; i < values.size(); ++i) t.push_back({fmt::format("kg_{}[{}]", name, i), values[i], {}});
+    return t;
+  }
+  static void append(std::vector<Target>& a, std::vector<Target> b) { a.insert(a.end(), b.begin(), b.end()); }
+
+  // the entries of columns [c0, c1) of a rows x cols row-major matrix, as targets kg_<name>[i]
+  static std::vector<Target> column_targets(const std::string& name, const std::vector<ex>& m, size_t cols, size_t c0,
+                                            size_t c1) {
+    std::vector<Target> t;
+    for (size_t i = 0; i < m.size(); ++i)
+      if (i % cols >= c0 && i % cols < c1) t.push_back({fmt::format("kg_{}[{}]", name, i), m[i], {}});
+    return t;
+  }
+
+  // the derivatives of R = F - M u', F and G (derivatives.h). The forcing's are split into parts of
+  // a few columns each, every part recomputing the values it needs: the compiler's register
+  // allocation grows faster than linearly with a function's size
+  std::string jacobian_functions() {
+    const size_t nq = s_.q.size(), nu = s_.u.size(), nr = s_.r.size();
+    const std::string args = "double t, const double* kg_q, const double* kg_u, const double* kg_udot, const double* kg_r,\n"
+                             "    const double* kg_p, double* kg_dR_dq, double* kg_dF_du, double* kg_dF_dr";
+    const std::string unused = "  (void)t; (void)kg_q; (void)kg_u; (void)kg_udot; (void)kg_r; (void)kg_p; (void)kg_dR_dq;"
+                               " (void)kg_dF_du; (void)kg_dF_dr;\n";
+    std::string o, calls;
+    size_t part = 0;
+    auto parts = [&](const std::string& name, const std::vector<ex>& m, size_t cols) {
+      for (size_t c0 = 0; c0 < cols; c0 += kJacobianColumnsPerPart) {
+        const size_t c1 = std::min(cols, c0 + kJacobianColumnsPerPart);
+        o += fmt::format("// {}: columns {} to {}\nvoid forcing_jacobian_{}({}) {{\n", name, c0, c1 - 1, part, args);
+        o += unused + function_body(column_targets(name, m, cols, c0, c1)) + "}\n\n";
+        calls += fmt::format("  forcing_jacobian_{}(t, kg_q, kg_u, kg_udot, kg_r, kg_p, kg_dR_dq, kg_dF_du, kg_dF_dr);\n", part++);
+      }
+    };
+    parts("dR_dq", d_.residual_q, nq);
+    parts("dF_du", d_.forcing_u, nu);
+    parts("dF_dr", d_.forcing_r, nr);
+    o += "// with R = F - M u': dR/dq (nu*nq), dF/du (nu*nu), dF/dr (nu*nr), row-major\n";
+    o += fmt::format("void forcing_jacobian({}) {{\n", args) + unused + calls + "}\n\n";
+    std::vector<Target> g = matrix_targets("dG_dq", d_.kinematics_q);
+    append(g, matrix_targets("dG_du", d_.kinematics_u));
+    o += "// dG/dq (nq*nq), dG/du (nq*nu), row-major\n";
+    o += "void kinematics_jacobian(double t, const double* kg_q, const double* kg_u, const double* kg_p,\n"
+         "                         double* kg_dG_dq, double* kg_dG_du) {\n";
+    o += "  (void)t; (void)kg_q; (void)kg_u; (void)kg_p; (void)kg_dG_dq; (void)kg_dG_du;\n" + function_body(g) + "}\n\n";
+    return o;
+  }
+
+  // output group g's dy/dq (n*nq), dy/du (n*nu)
+  std::string group_jacobian(size_t g) {
+    std::vector<Target> t = matrix_targets("dy_dq", d_.groups[g].q);
+    append(t, matrix_targets("dy_du", d_.groups[g].u));
+    return fmt::format("void output_group_{}_jacobian(double t, const double* kg_q, const double* kg_u, "
+                       "const double* kg_p,\n    double* kg_dy_dq, double* kg_dy_du) {{\n", g) +
+           "  (void)t; (void)kg_q; (void)kg_u; (void)kg_p; (void)kg_dy_dq; (void)kg_dy_du;\n" + function_body(t) +
+           "}\n";
   }
 
   GeneratedCode emit(const EmitOptions& opt) {
@@ -680,6 +746,8 @@ class Emitter {
     src << "// source hash: @HASH@\n\n";
     src << "#include <cmath>\n\n#include \"kanegen/model_abi.h\"\n\n";
     src << "namespace {\n\n";
+    src << "// sign(x): the derivative of |x|\n"
+           "[[maybe_unused]] inline double kg_sign(double x) { return x > 0 ? 1.0 : x < 0 ? -1.0 : 0.0; }\n\n";
     src << "// M (nu*nu, row-major) and F (nu)\n";
     src << "void mass_matrix_forcing(double t, const double* kg_q, const double* kg_u, const double* kg_r,\n"
            "                         const double* kg_p, double* kg_M, double* kg_F) {\n";
@@ -693,13 +761,14 @@ class Emitter {
     src << "// qdot (nq) = G(q, u, t, p)\n";
     src << "void kinematics(double t, const double* kg_q, const double* kg_u, const double* kg_p, double* kg_qdot) {\n";
     src << "  (void)t; (void)kg_q; (void)kg_u; (void)kg_p;\n" << g << "}\n\n";
-    src << "// solve M x = b in place (x (nu) holds b), unrolled Cholesky; 1 when M is not positive definite\n";
+    src << "// solve M x = b in place (x (nu) holds b), unrolled L D L^T; 1 when M is not positive definite\n";
     src << "int solve_mass_matrix(const double* kg_M, double* kg_x) {\n";
     src << cholesky_solve(eq_.mass_matrix, nu, &ops_) << "  return 0;\n}\n\n";
     src << "// y (ny)\n";
     src << "void outputs(double t, const double* kg_q, const double* kg_u, const double* kg_udot, const double* kg_r,\n"
            "             const double* kg_p, double* kg_y) {\n";
     src << "  (void)t; (void)kg_q; (void)kg_u; (void)kg_udot; (void)kg_r; (void)kg_p;" << (ny ? "\n" : " (void)kg_y;\n") << y << "}\n\n";
+    src << jacobian_functions();
     // output groups: each its outputs alone, with only the work they need
     std::string group_table;
     for (size_t g = 0; g < s_.output_groups.size(); ++g) {
@@ -716,9 +785,13 @@ class Emitter {
                          "    const double* kg_r, const double* kg_p, double* kg_y) {{\n", g);
       src << "  (void)t; (void)kg_q; (void)kg_u; (void)kg_udot; (void)kg_r; (void)kg_p;\n" << function_body(targets)
           << "}\n";
-      src << fmt::format("const int output_group_{}_outputs[] = {{{}}};\n\n", g, idx);
-      group_table += fmt::format("    {{{}, {}, output_group_{}_outputs, output_group_{}}},\n", c_string(og.name),
-                                 og.outputs.size(), g, g);
+      src << fmt::format("const int output_group_{}_outputs[] = {{{}}};\n", g, idx);
+      const bool jacobian = !d_.groups[g].q.empty() || og.outputs.empty();
+      if (jacobian) src << group_jacobian(g);
+      src << "\n";
+      group_table += fmt::format("    {{{}, {}, output_group_{}_outputs, output_group_{}, {}}},\n", c_string(og.name),
+                                 og.outputs.size(), g, g,
+                                 jacobian ? fmt::format("output_group_{}_jacobian", g) : std::string("nullptr"));
     }
     if (!group_table.empty()) src << "const kanegen_output_group output_groups[] = {\n" << group_table << "};\n\n";
     // metadata
@@ -740,7 +813,8 @@ class Emitter {
     src << "    q_names, u_names, input_names, parameter_names, parameter_units, parameter_defaults, output_names,\n";
     src << fmt::format("    q_initial, u_initial, {},\n", need_udot ? 1 : 0);
     src << "    mass_matrix_forcing, mass_matrix, kinematics, outputs, solve_mass_matrix,\n";
-    src << fmt::format("    {}, {},\n}};\n\n", s_.output_groups.size(), group_table.empty() ? "nullptr" : "output_groups");
+    src << fmt::format("    {}, {},\n", s_.output_groups.size(), group_table.empty() ? "nullptr" : "output_groups");
+    src << "    forcing_jacobian, kinematics_jacobian,\n};\n\n";
     src << "}  // namespace\n\n";
     src << fmt::format("extern \"C\" const kanegen_model_abi* kanegen_model_{}(void) {{ return &model_abi; }}\n", name);
     src << "#ifdef KANEGEN_MODEL_SHARED\n"
@@ -765,6 +839,7 @@ class Emitter {
  private:
   const System& s_;
   const Equations& eq_;
+  const EquationDerivatives& d_;
   std::map<ex, ex, GiNaC::ex_is_less> defs_;
   std::map<std::string, std::string> leaf_;
   size_t ops_ = 0;
@@ -772,8 +847,9 @@ class Emitter {
 
 }  // namespace
 
-GeneratedCode emit_cpp(const System& system, const Equations& equations, const EmitOptions& options) {
-  return Emitter(system, equations).emit(options);
+GeneratedCode emit_cpp(const System& system, const Equations& equations, const EquationDerivatives& derivatives,
+                       const EmitOptions& options) {
+  return Emitter(system, equations, derivatives).emit(options);
 }
 
 }  // namespace kanegen::gen

@@ -30,8 +30,11 @@ GeneratedModel generate_model_from_spec(const ModelSpec& spec, const std::string
   g.equations = kanes_method(g.system);
   g.derive_seconds = seconds_since(t0);
   auto t1 = std::chrono::steady_clock::now();
-  g.code = emit_cpp(g.system, g.equations, EmitOptions{source_label});
-  g.emit_seconds = seconds_since(t1);
+  g.derivatives = differentiate(g.system, g.equations);
+  g.differentiate_seconds = seconds_since(t1);
+  auto t2 = std::chrono::steady_clock::now();
+  g.code = emit_cpp(g.system, g.equations, g.derivatives, EmitOptions{source_label});
+  g.emit_seconds = seconds_since(t2);
   return g;
 }
 

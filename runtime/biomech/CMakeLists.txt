@@ -9,6 +9,7 @@ kanegen_runtime_library(biomech
   src/contact.cpp
   src/series_elastic.cpp
   src/generators.cpp
+  src/derivatives.cpp
 )
-target_link_libraries(kanegen_biomech PRIVATE fmt::fmt)
+target_link_libraries(kanegen_biomech PRIVATE fmt::fmt Eigen3::Eigen)
 

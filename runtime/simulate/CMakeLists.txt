@@ -7,6 +7,7 @@ kanegen_runtime_library(simulate
   src/scenario_file.cpp
   src/resolve.cpp
   src/rhs.cpp
+  src/rhs_jacobian.cpp
   src/initial_state.cpp
   src/simulate.cpp
   src/output.cpp

@@ -147,6 +147,15 @@ int CvodeSession::linsys_thunk(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix
     // J is rebuilt from here on: a failing right-hand side below leaves no half-old J behind
     c.have_jacobian = false;
     *jcur = SUNTRUE;
+    if (self->jac_) {
+      const int rc = self->jac_(t, N_VGetArrayPointer(y), c.J.data(), self->user_);
+      if (rc != 0) return rc;
+      for (int j = 0; j < c.n; ++j)
+        if (c.inert[j]) c.J.col(j).setZero();
+      c.have_jacobian = true;
+      c.newton_matrix(gamma);
+      return 0;
+    }
     const int n = c.n;
     double* yy = N_VGetArrayPointer(y);
     const double* f0 = N_VGetArrayPointer(fy);
@@ -177,6 +186,20 @@ int CvodeSession::linsys_thunk(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix
   }
   c.newton_matrix(gamma);
   return 0;
+}
+
+// the caller's Jacobian into CVODE's dense matrix (the session's plain dense solver)
+int CvodeSession::jac_thunk(sunrealtype t, N_Vector y, N_Vector, SUNMatrix J, void* data, N_Vector, N_Vector,
+                            N_Vector) {
+  auto* self = static_cast<CvodeSession*>(data);
+  return self->jac_(t, N_VGetArrayPointer(y), SUNDenseMatrix_Data(J), self->user_);
+}
+
+void CvodeSession::set_jacobian(JacobianFn j) {
+  if (!mem_) throw std::logic_error("CvodeSession::set_jacobian before start");
+  jac_ = j;
+  // the second-order solver calls it from its linear-system function; CVODE's dense one from its own
+  if (!second_order_) cvode_check(CVodeSetJacFn(mem_, j ? jac_thunk : nullptr), "CVodeSetJacFn");
 }
 
 void CvodeSession::set_inert_states(const std::vector<int>& states) {

@@ -31,6 +31,21 @@ bool compute_outputs(const Model& model, Data& d, double t, const double* q, con
   return true;
 }
 
+bool equation_derivatives(const Model& model, Data& d, double t, const double* q, const double* u, const double* r,
+                          const double* p) noexcept {
+  const kanegen_model_abi& abi = model.abi();
+  if (!abi.forcing_jacobian || !abi.kinematics_jacobian) return false;
+  abi.forcing_jacobian(t, q, u, d.udot.data(), r, p, d.dR_dq.data(), d.dF_du.data(), d.dF_dr.data());
+  abi.kinematics_jacobian(t, q, u, p, d.dG_dq.data(), d.dG_du.data());
+  return true;
+}
+
+bool factorize_mass_matrix(Data& d) noexcept {
+  d.M_col = d.M;  // M is symmetric: the row-major buffer is its own transpose
+  d.llt.compute(d.M_col);
+  return d.llt.info() == Eigen::Success;
+}
+
 void forward_dynamics_checked(const Model& model, Data& data, double t, const std::vector<double>& q,
                               const std::vector<double>& u, const std::vector<double>& r,
                               const std::vector<double>& p) {

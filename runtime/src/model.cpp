@@ -62,7 +62,9 @@ int Model::find(const std::vector<std::string>& v, const std::string& n) {
 }
 
 Data::Data(const Model& m)
-    : M(m.nu(), m.nu()), F(m.nu()), qdot(m.nq()), udot(m.nu()), y(m.ny()), llt(m.nu()), M_col(m.nu(), m.nu()) {
+    : M(m.nu(), m.nu()), F(m.nu()), qdot(m.nq()), udot(m.nu()), y(m.ny()), llt(m.nu()), M_col(m.nu(), m.nu()),
+      dR_dq(m.nu(), m.nq()), dF_du(m.nu(), m.nu()), dF_dr(m.nu(), m.nr()), dG_dq(m.nq(), m.nq()),
+      dG_du(m.nq(), m.nu()) {
   M.setZero();
   F.setZero();
   qdot.setZero();

@@ -20,7 +20,7 @@ expect_failure nan_gravity "u1' is not finite at t = 0 (an input, a parameter or
   "$src/models/pendulum/pendulum.toml" --t-end 1 --set g=nan
 expect_failure stiff_adams "CV_TOO_MUCH_WORK" "$src/models/mass_spring_damper/mass_spring_damper.toml" --t-end 1 \
   --set k=1e15 --method adams --rtol 1e-12 --atol 1e-14
-grep -qF "the largest local error is in v" "$work/stiff_adams.log" || { cat "$work/stiff_adams.log"; exit 1; }
+grep -qE "the largest local error is in (x|v) " "$work/stiff_adams.log" || { cat "$work/stiff_adams.log"; exit 1; }
 # a scenario run that fails keeps its time series as timeseries.incomplete.csv, and nothing else
 if "$kanegen" run "$src/examples/thesis/drop_jump.toml" -o "$work/run" --set integrator.max_steps=30 2> "$work/run.log"; then
   echo "run: did not fail"; exit 1

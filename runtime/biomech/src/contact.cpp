@@ -3,47 +3,21 @@
 
 #include <cmath>
 
+#include "laws.h"
+
 namespace kanegen::biomech {
 
-namespace {
-double nonlinear(NonlinearTerm t, double x) {
-  switch (t) {
-    case NonlinearTerm::x_abs_x: return x * std::fabs(x);
-    case NonlinearTerm::x_squared: return x * x;
-    case NonlinearTerm::x_cubed: return x * x * x;
-  }
-  return 0.0;
-}
-}  // namespace
-
 double vertical_force_unclamped(const ContactVertical& v, const ContactOptions& opt, const PointState& s) noexcept {
-  // eq 5.3
-  const double z = s.z;
-  const double damp = opt.damping == DampingSign::text ? -v.c * s.zdot * std::fabs(z) : v.c * s.zdot * std::fabs(z);
-  return -(v.k1 * z + v.k2 * nonlinear(opt.nonlinear, z)) + damp;
+  return laws::vertical_force_unclamped(v, opt, s.z, s.zdot);
 }
 
-double clamp_smooth(double rz, double w) noexcept {
-  if (rz <= 0) return 0.0;
-  if (w <= 0 || rz >= w) return w > 0 ? rz - 0.5 * w : rz;
-  return rz * rz / (2 * w);
-}
+double clamp_smooth(double rz, double w) noexcept { return laws::clamp_smooth(rz, w); }
 
 ContactForce ground_contact_mcerlain_naylor2017(const ContactVertical& v, const ContactHorizontal& h,
                                                 const ContactOptions& opt, const PointState& s,
                                                 const ContactAnchor& anchor) noexcept {
   ContactForce f;
-  // no force while the point is at or above the ground (§5.4.4)
-  if (s.z >= 0) return f;
-  double rz = vertical_force_unclamped(v, opt, s);
-  if (opt.clamp_vertical_nonnegative) rz = clamp_smooth(rz, opt.clamp_smoothing_N);
-  f.fz = rz;
-  // horizontal force, eq 5.4: spring about the touchdown anchor, scaled by R_z
-  if (anchor.touched) {
-    const double y = s.y - anchor.y0;
-    const double hd = opt.damping == DampingSign::text ? -h.c * s.ydot * std::fabs(y) : h.c * s.ydot * y;
-    f.fy = (-(h.k1 * y + h.k2 * nonlinear(opt.nonlinear, y)) + hd) * rz;
-  }
+  laws::ground_contact(v, h, opt, s.y, s.z, s.ydot, s.zdot, anchor, f.fy, f.fz);
   return f;
 }
 

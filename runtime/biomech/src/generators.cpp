@@ -3,6 +3,8 @@
 
 #include <stdexcept>
 
+#include "laws.h"
+
 namespace kanegen::biomech {
 
 std::size_t GeneratorSet::index(const std::string& name) const {
@@ -31,11 +33,11 @@ void generator_kinematics(const GeneratorSet& set, const double* q, const double
 }
 
 double generator_torque_angle(const TorqueGenerator& g, double theta) noexcept {
-  return g.kind == GeneratorKind::mtp_allen2010 ? 1.0 : torque_angle_king2006(g.f.ta, theta);
+  return laws::generator_torque_angle(g, theta);
 }
 
 double generator_max_torque(const TorqueGenerator& g, double theta, double omega) noexcept {
-  return torque_velocity(g.f.tv, omega) * generator_torque_angle(g, theta);
+  return laws::generator_max_torque(g, theta, omega);
 }
 
 void add_joint_torques(const GeneratorSet& set, const double* torque, double* tau) noexcept {

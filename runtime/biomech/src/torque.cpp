@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "laws.h"
+
 namespace kanegen::biomech {
 
 namespace {
@@ -47,10 +49,7 @@ TorqueGeneratorAllen2010 make_torque_generator_allen2010(const TorqueVelocityPar
 }
 
 double tetanic_torque_yeadon2006(const TorqueVelocityCurve& tv, double omega) noexcept {
-  // concentric hyperbola, eq 5.15
-  if (omega >= 0) return tv.c / (tv.p.omega_c + omega) - tv.tc;
-  // eccentric hyperbola, eq 5.18 with +T_max (asymptote T = T_max as omega -> -inf)
-  return tv.e / (tv.omega_e - omega) + tv.p.tmax_nm;
+  return laws::tetanic_torque(tv, omega);
 }
 
 double tetanic_torque_slope_yeadon2006(const TorqueVelocityCurve& tv, double omega) noexcept {
@@ -63,8 +62,7 @@ double tetanic_torque_slope_yeadon2006(const TorqueVelocityCurve& tv, double ome
 }
 
 double differential_activation_forrester2011(const TorqueVelocityParams& p, double omega) noexcept {
-  // eq 5.22
-  return p.a_min + (1.0 - p.a_min) / (1.0 + std::exp(-(omega - p.omega_1) / p.m));
+  return laws::differential_activation(p, omega);
 }
 
 double differential_activation_slope_forrester2011(const TorqueVelocityParams& p, double omega) noexcept {
@@ -74,15 +72,10 @@ double differential_activation_slope_forrester2011(const TorqueVelocityParams& p
 }
 
 double torque_angle_king2006(const TorqueAngleParams& ta, double theta) noexcept {
-  // eq 5.23, clipped at zero
-  const double d = theta - ta.theta_opt;
-  const double v = 1.0 - ta.k2 * d * d;
-  return v > 0 ? v : 0.0;
+  return laws::torque_angle(ta, theta);
 }
 
-double torque_velocity(const TorqueVelocityCurve& tv, double omega) noexcept {
-  return tetanic_torque_yeadon2006(tv, omega) * differential_activation_forrester2011(tv.p, omega);
-}
+double torque_velocity(const TorqueVelocityCurve& tv, double omega) noexcept { return laws::torque_velocity(tv, omega); }
 
 double torque_velocity_slope(const TorqueVelocityCurve& tv, double omega) noexcept {
   return tetanic_torque_slope_yeadon2006(tv, omega) * differential_activation_forrester2011(tv.p, omega) +

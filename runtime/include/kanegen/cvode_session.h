@@ -48,6 +48,11 @@ class CvodeSession {
   // right-hand side evaluations for difference-quotient Jacobians made by the session (CVODE's own
   // counters do not see them)
   long jacobian_rhs_evaluations() const { return jacobian_rhs_evaluations_; }
+  // the Jacobian J = df/dy (n x n, column-major) at (t, y), computed by the caller instead of by
+  // difference quotients: j(t, y, J, user) returns 0, or non-zero as a recoverable failure. After
+  // start(); null goes back to difference quotients
+  using JacobianFn = int (*)(double t, const double* y, double* J, void* user);
+  void set_jacobian(JacobianFn j);
 
  private:
   int n_;
@@ -59,11 +64,14 @@ class CvodeSession {
   std::string last_error_;
   CVRhsFn f_ = nullptr;
   CVRootFn g_ = nullptr;
+  JacobianFn jac_ = nullptr;
   void* user_ = nullptr;
   bool second_order_ = false;
   long jacobian_rhs_evaluations_ = 0;
   static int rhs_thunk(sunrealtype t, N_Vector y, N_Vector ydot, void* data);
   static int root_thunk(sunrealtype t, N_Vector y, sunrealtype* g, void* data);
+  static int jac_thunk(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void* data, N_Vector tmp1,
+                       N_Vector tmp2, N_Vector tmp3);
   static int linsys_thunk(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix A, sunbooleantype jok,
                           sunbooleantype* jcur, sunrealtype gamma, void* data, N_Vector tmp1, N_Vector tmp2,
                           N_Vector tmp3);

@@ -18,6 +18,16 @@ bool forward_dynamics(const Model& model, Data& data, double t, const double* q,
 bool compute_outputs(const Model& model, Data& data, double t, const double* q, const double* u,
                      const double* r, const double* p) noexcept;
 
+// the first derivatives of the equations at (t, q (nq), u (nu), r (nr), p (np)) and u' = data.udot
+// (forward_dynamics first, so that du'/dq = M^-1 dR/dq): data.dR_dq, dF_du, dF_dr, dG_dq, dG_du.
+// Returns false when the model has none (kanegen_model_abi::forcing_jacobian null).
+bool equation_derivatives(const Model& model, Data& data, double t, const double* q, const double* u,
+                          const double* r, const double* p) noexcept;
+
+// data.llt: the factor of data.M (forward_dynamics first), to solve M X = B for many columns.
+// Returns false when M is not positive definite.
+bool factorize_mass_matrix(Data& data) noexcept;
+
 // checked entry point: sizes of q (nq), u (nu), r (nr), p (np) are verified; throws
 // std::invalid_argument on a size mismatch and std::runtime_error when M is singular
 void forward_dynamics_checked(const Model& model, Data& data, double t, const std::vector<double>& q,

@@ -59,17 +59,25 @@ class Model {
   std::vector<double> p_defaults_, q_initial_, u_initial_;
 };
 
+using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
 // workspace for one thread
 struct Data {
   explicit Data(const Model& model);
 
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> M;  // (nu x nu)
+  RowMatrix M;           // (nu x nu)
   Eigen::VectorXd F;     // (nu)
   Eigen::VectorXd qdot;  // (nq)
   Eigen::VectorXd udot;  // (nu)
   Eigen::VectorXd y;     // (ny)
   Eigen::LLT<Eigen::MatrixXd> llt;  // factor of M
   Eigen::MatrixXd M_col;            // column-major copy for the factorisation (nu x nu)
+  // first derivatives (equation_derivatives, dynamics.h), with R = F - M u'
+  RowMatrix dR_dq;  // (nu x nq)
+  RowMatrix dF_du;  // (nu x nu)
+  RowMatrix dF_dr;  // (nu x nr)
+  RowMatrix dG_dq;  // (nq x nq)
+  RowMatrix dG_du;  // (nq x nu)
 };
 
 }  // namespace kanegen

@@ -19,7 +19,7 @@
 extern "C" {
 #endif
 
-#define KANEGEN_MODEL_ABI_VERSION 2
+#define KANEGEN_MODEL_ABI_VERSION 3
 
 /* a named subset of the outputs, evaluated alone with only the work it needs (model file
  * [[output_group]]): y_group[k] = y[outputs[k]] for k < n, same arguments as `outputs` */
@@ -29,6 +29,9 @@ typedef struct kanegen_output_group {
   const int* outputs; /* (n) indices into the model's outputs */
   void (*evaluate)(double t, const double* q, const double* u, const double* udot, const double* r,
                    const double* p, double* y_group);
+  /* dy_group/dq (n*nq) and dy_group/du (n*nu), row-major; null when an output of the group reads
+   * u' or r */
+  void (*jacobian)(double t, const double* q, const double* u, const double* p, double* dy_dq, double* dy_du);
 } kanegen_output_group;
 
 typedef struct kanegen_model_abi {
@@ -64,9 +67,18 @@ typedef struct kanegen_model_abi {
    * M is not positive definite (x is then unspecified). May be null. */
   int (*solve_mass_matrix)(const double* M, double* x);
 
-  /* output groups (version 2) */
+  /* output groups */
   int n_output_groups;
   const kanegen_output_group* output_groups; /* (n_output_groups), null when none */
+
+  /* first derivatives, for an implicit integrator's Jacobian. With R = F - M(q) udot:
+   * dR/dq (nu*nq) at the given udot (nu), dF/du (nu*nu), dF/dr (nu*nr); at udot = M^-1 F,
+   * du'/dq = M^-1 dR/dq, du'/du = M^-1 dF/du, du'/dr = M^-1 dF/dr. Row-major. */
+  void (*forcing_jacobian)(double t, const double* q, const double* u, const double* udot, const double* r,
+                           const double* p, double* dR_dq, double* dF_du, double* dF_dr);
+  /* dG/dq (nq*nq), dG/du (nq*nu), row-major */
+  void (*kinematics_jacobian)(double t, const double* q, const double* u, const double* p, double* dG_dq,
+                              double* dG_du);
 } kanegen_model_abi;
 
 /* every generated shared object exports this symbol, returning its static description */

@@ -375,7 +375,7 @@ class Resolver {
 
   // ---- integrator, events ----
   void integrator(const Table& t) {
-    t.only({"rtol", "atol", "max_step_s", "max_steps", "max_restarts", "second_order_solver"});
+    t.only({"rtol", "atol", "max_step_s", "max_steps", "max_restarts", "second_order_solver", "jacobian"});
     IntegratorSpec& i = s_.integrator;
     i.rtol = t.number_or("rtol", i.rtol);
     i.atol = t.number_or("atol", i.atol);
@@ -388,6 +388,27 @@ class Resolver {
     i.max_restarts = static_cast<int>(restarts);
     i.second_order_solver = t.boolean_or("second_order_solver", i.second_order_solver);
     if (!(i.rtol > 0) || !(i.atol > 0)) t.error("rtol", "tolerances must be > 0");
+    const std::string jac = t.string_or("jacobian", "automatic");
+    if (jac == "analytic") i.jacobian = IntegratorSpec::Jacobian::analytic;
+    else if (jac == "difference_quotient") i.jacobian = IntegratorSpec::Jacobian::difference_quotient;
+    else if (jac != "automatic")
+      t.error("jacobian", "jacobian: \"automatic\", \"analytic\" or \"difference_quotient\"");
+    if (i.jacobian == IntegratorSpec::Jacobian::analytic && !analytic_jacobian_available())
+      t.error("jacobian", fmt::format("jacobian = \"analytic\": {}", analytic_jacobian_missing()));
+  }
+
+  // what jacobian = "analytic" needs: the model's derivatives, and the contact outputs' in a group
+  bool analytic_jacobian_available() const { return analytic_jacobian_missing().empty(); }
+  std::string analytic_jacobian_missing() const {
+    if (!m_.abi().forcing_jacobian || !m_.abi().kinematics_jacobian)
+      return fmt::format("model '{}' has no generated derivatives", m_.name());
+    if (s_.contacts.empty()) return "";
+    if (s_.ground.output_group < 0)
+      return "the contact elements' outputs are in no [[output_group]] of the model";
+    if (!m_.output_group(s_.ground.output_group).jacobian)
+      return fmt::format("output group '{}' reads u' or an input, so it has no derivatives",
+                         m_.output_group(s_.ground.output_group).name);
+    return "";
   }
 
   void events(const Table& t) {

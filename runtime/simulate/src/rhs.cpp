@@ -38,6 +38,7 @@ SimulationRhs::SimulationRhs(const Simulation& sim) : sim_(sim), model_(*sim.mod
     for (auto& idx : pt_)
       for (int& k : idx) k = static_cast<int>(std::find(group_->outputs, group_->outputs + group_->n, k) - group_->outputs);
   }
+  allocate_jacobian();
 }
 
 void SimulationRhs::points(double t, const double* y, std::vector<biomech::PointState>& s) noexcept {

@@ -28,6 +28,10 @@ int cv_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
   return c->rhs->evaluate(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
 }
 
+int cv_jacobian(double t, const double* y, double* J, void* user) {
+  return static_cast<CvodeUser*>(user)->rhs->jacobian(t, y, J);
+}
+
 int cv_root(sunrealtype t, N_Vector y, sunrealtype* g, void* user) {
   static_cast<CvodeUser*>(user)->rhs->roots(t, N_VGetArrayPointer(y), g);
   return 0;
@@ -307,6 +311,7 @@ SimulationResult simulate(const Simulation& sim, const ModelState& initial) {
   s.root_init(rhs.n_roots(), cv_root);
   // the ground impulse states enter no right-hand side component
   if (is.second_order_solver) s.set_inert_states({rhs.impulse_index(), rhs.impulse_index() + 1});
+  if (is.jacobian != IntegratorSpec::Jacobian::difference_quotient && rhs.has_jacobian()) s.set_jacobian(cv_jacobian);
 
   SimulationResult res;
   if (sim.jump.enabled) res.standing_com_height_m = standing_com_height(sim);

@@ -14,7 +14,9 @@ add_executable(kanegen_simulate_test
   simulation_test.cpp
   regression_test.cpp
   hopper_test.cpp
+  jacobian_test.cpp
 )
+target_include_directories(kanegen_simulate_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(kanegen_simulate_test PRIVATE kanegen::simulate kanegen_legacy_drop_jump GTest::gtest_main
   kanegen::model_drop_jump_compliant kanegen::model_drop_jump_pin kanegen::model_hopper)
 target_compile_definitions(kanegen_simulate_test PRIVATE

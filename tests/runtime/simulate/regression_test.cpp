@@ -4,7 +4,9 @@
 // ankle convention computed the same way, every summary value and every time-series column agrees to
 // 1e-9 relative (of the column's largest value). With the reference's own rounding of it (a 1-ulp
 // difference in the touchdown ankle angle and the passive ankle moment's angle), the adaptive steps
-// carry it to the size of the integration tolerance (rtol 1e-6), checked separately.
+// carry it to the size of the integration tolerance (rtol 1e-6), checked separately. The reference
+// driver forms its Newton matrices from difference quotients, and so does the scenario simulation
+// here (jacobian_test.cpp compares the analytic Jacobian's trajectory).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -34,6 +36,11 @@ double metric(const SimulationResult& r, const std::string& name, const std::str
   throw std::out_of_range("no key " + key);
 }
 
+Simulation with_difference_quotients(Simulation sim) {
+  sim.integrator.jacobian = IntegratorSpec::Jacobian::difference_quotient;
+  return sim;
+}
+
 // the largest relative difference over every column, for the report
 double compare(const Scenario& s, const std::string& label) {
   const legacy::DropJumpSetup setup = legacy::setup_of(s.sim, true);
@@ -42,7 +49,7 @@ double compare(const Scenario& s, const std::string& label) {
   for (int i = 0; i < s.model.nq(); ++i) expect_close(st_new.q[i], st_old.q[i], 1.0, "q " + s.model.q_names()[i]);
   for (int i = 0; i < s.model.nu(); ++i) expect_close(st_new.u[i], st_old.u[i], 1.0, "u " + s.model.u_names()[i]);
   const legacy::DropJumpResult o = legacy::simulate_drop_jump(s.model, setup, st_old, legacy::options_of(s.sim));
-  const SimulationResult n = simulate(s.sim, st_new);
+  const SimulationResult n = simulate(with_difference_quotients(s.sim), st_new);
   EXPECT_EQ(n.taken_off, o.taken_off);
   expect_close(n.contact_time_s, o.contact_time_s, 0, "contact time");
   expect_close(n.jump_height_m, o.jump_height_m, 0, "jump height");
@@ -95,7 +102,7 @@ TEST(ScenarioRegression, ReferenceRoundingWithinIntegrationTolerance) {
     const legacy::DropJumpResult o = legacy::simulate_drop_jump(
         s->model, setup, legacy::touchdown_state(s->model, setup.p, legacy::touchdown_of(s->file, s->sim, false)),
         legacy::options_of(s->sim));
-    const SimulationResult n = simulate(s->sim, initial_state(s->sim));
+    const SimulationResult n = simulate(with_difference_quotients(s->sim), initial_state(s->sim));
     const double dt = n.contact_time_s - o.contact_time_s, dh = n.jump_height_m - o.jump_height_m;
     std::printf("%s, reference rounding: contact time %+.2e s, jump height %+.2e m, peak GRF %+.2e N\n",
                 s->model.name().c_str(), dt, dh, metric(n, "peak_grf_vertical_N") - o.peak_grf_vertical_N);

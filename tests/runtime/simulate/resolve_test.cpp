@@ -64,6 +64,12 @@ TEST(ResolveScenario, MisspeltKey) {
                "metric 'x': unknown key 'time'");
 }
 
+TEST(ResolveScenario, JacobianChoice) {
+  expect_error("[integrator]\njacobian = \"exact\"\n", "jac", 4,
+               "jacobian: \"automatic\", \"analytic\" or \"difference_quotient\"");
+  EXPECT_EQ(error_with("[integrator]\njacobian = \"analytic\"\n", "jac2").first, "(no error)");
+}
+
 TEST(ResolveScenario, ColumnsAndMetricsNamedOnce) {
   expect_error("[output]\ncolumns = [{ name = \"x\", output = \"GRFy\", input = \"ry1\" }]\n", "twosources", 4,
                "column 'x': give one of output, input, contact or joint");
@@ -101,6 +107,9 @@ TEST(ResolveScenario, ContactOutputGroup) {
   Simulation full = s->sim;
   full.ground.output_group = -1;
   SimulationRhs a(s->sim), b(full);
+  // without the group the outputs' derivatives are unknown: difference quotients then
+  EXPECT_TRUE(a.has_jacobian());
+  EXPECT_FALSE(b.has_jacobian());
   const ModelState st = testing::lifted(s->sim, -0.002);
   std::vector<double> y = testing::state_vector(a, s->model, st, 0.0);
   std::vector<biomech::PointState> pa(3), pb(3);

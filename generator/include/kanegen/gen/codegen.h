@@ -8,6 +8,7 @@
 
 #include <string>
 
+#include "kanegen/gen/derivatives.h"
 #include "kanegen/gen/kane.h"
 #include "kanegen/gen/system.h"
 
@@ -27,7 +28,8 @@ struct GeneratedCode {
   size_t operations = 0;     // arithmetic operations after CSE, all functions
 };
 
-GeneratedCode emit_cpp(const System& system, const Equations& equations, const EmitOptions& options);
+GeneratedCode emit_cpp(const System& system, const Equations& equations, const EquationDerivatives& derivatives,
+                       const EmitOptions& options);
 
 // FNV-1a 64-bit hash of text, hex (deterministic across machines)
 std::string text_hash(const std::string& text);

@@ -1,11 +1,13 @@
 // kanegen generator: the three stages in one call, and writing their output.
-//   model file -> ModelSpec (spec.h) -> System (system.h) -> Equations (kane.h) -> C++ (codegen.h)
+//   model file -> ModelSpec (spec.h) -> System (system.h) -> Equations (kane.h)
+//   -> EquationDerivatives (derivatives.h) -> C++ (codegen.h)
 #pragma once
 
 #include <string>
 #include <vector>
 
 #include "kanegen/gen/codegen.h"
+#include "kanegen/gen/derivatives.h"
 #include "kanegen/gen/kane.h"
 #include "kanegen/gen/spec.h"
 #include "kanegen/gen/system.h"
@@ -16,8 +18,10 @@ struct GeneratedModel {
   ModelSpec spec;
   System system;
   Equations equations;
+  EquationDerivatives derivatives;
   GeneratedCode code;
   double derive_seconds = 0;  // spec + system + Kane
+  double differentiate_seconds = 0;  // the Jacobians' derivatives
   double emit_seconds = 0;    // CSE + printing
   std::vector<std::string> warnings;  // of an Autolev import
 };

@@ -119,6 +119,9 @@ struct IntegratorSpec {
   long max_steps = 200000;       // per output interval
   int max_restarts = 20;
   bool second_order_solver = true;
+  // the Newton matrices' Jacobian: analytic (SimulationRhs::jacobian) when the model and scenario
+  // allow it, difference quotients otherwise (automatic); or either by request
+  enum class Jacobian { automatic, analytic, difference_quotient } jacobian = Jacobian::automatic;
 };
 
 struct EventSpec {
@@ -207,6 +210,14 @@ class SimulationRhs {
   int n_roots() const { return 2 * static_cast<int>(sim_.contacts.size()) + 1; }
   // y (size()) -> ydot (size()); 0 ok, 1 recoverable failure. noexcept, no allocation.
   int evaluate(double t, const double* y, double* ydot) noexcept;
+  // whether jacobian() is available: the model has generated derivatives and the contact elements'
+  // outputs come from an output group that has them (or there are no contact elements)
+  bool has_jacobian() const { return has_jacobian_; }
+  // J = d ydot / d y (size() x size(), column-major) at (t, y), by the chain rule through the
+  // contact law, the actuators and passive moments (biomech/derivatives.h) and the model's
+  // generated derivatives, with one factorisation of M; 0 ok, 1 recoverable failure. Anchors and
+  // contact states are held, as in evaluate(). noexcept, no allocation.
+  int jacobian(double t, const double* y, double* J) noexcept;
   // roots: z[i] element i's height (m); z[n] = t - the earliest take-off; z[n + 1 + i] element i's unclamped
   // vertical force (kN) below ground with the exact clamp on, else 1
   void roots(double t, const double* y, double* z) noexcept;
@@ -225,6 +236,10 @@ class SimulationRhs {
  private:
   void contact_forces(double t, const double* y) noexcept;
   void joint_torques(double t, const double* y) noexcept;
+  void contact_input_derivatives(double t, const double* y) noexcept;
+  void joint_input_derivatives(const double* y) noexcept;
+  void allocate_jacobian();
+  void fill_jacobian(double* J) const noexcept;
   const Simulation& sim_;
   const Model& model_;
   Data data_;
@@ -236,6 +251,16 @@ class SimulationRhs {
   std::vector<char> clamp_on_;
   const kanegen_output_group* group_ = nullptr;
   double takeoff_earliest_ = 0;
+  // jacobian() buffers: the inputs' derivatives by q, u, theta_cc; the output group's; the joint
+  // torques' and SEC rates'; du'/d(q, u, theta_cc) after the solve
+  bool has_jacobian_ = false;
+  RowMatrix dr_dq_, dr_du_, dr_dcc_;            // (nr x nq), (nr x nu), (nr x nsec)
+  RowMatrix group_dq_, group_du_;               // (group outputs x nq), (x nu)
+  RowMatrix dtau_dq_, dtau_du_, dtau_dcc_;      // (joints x joints), (joints x nsec)
+  RowMatrix drate_dq_, drate_du_;               // (nsec x joints)
+  std::vector<double> drate_dcc_;               // (nsec)
+  Eigen::MatrixXd dudot_dq_, dudot_du_, dudot_dcc_;  // (nu x nq), (nu x nu), (nu x nsec)
+  std::vector<double> ydot_;                    // (size())
 };
 
 // ---------------------------------------------------------------------------------------------
