@@ -9,6 +9,5 @@ if(NOT TARGET kanegen_legacy_drop_jump)
   target_include_directories(kanegen_legacy_drop_jump PUBLIC ${PROJECT_SOURCE_DIR}/tests/reference/legacy_drop_jump)
   target_link_libraries(kanegen_legacy_drop_jump PUBLIC kanegen::simulate PRIVATE fmt::fmt)
 endif()
-target_link_libraries(kanegen_bench PRIVATE kanegen::jit kanegen::simulate kanegen_legacy_drop_jump
-  kanegen::model_drop_jump_compliant kanegen::model_drop_jump_pin)
+target_link_libraries(kanegen_bench PRIVATE kanegen::jit kanegen::simulate kanegen_legacy_drop_jump)
 target_compile_definitions(kanegen_bench PRIVATE KANEGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

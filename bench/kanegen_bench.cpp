@@ -17,8 +17,6 @@
 
 #include <fmt/format.h>
 
-#include "drop_jump_compliant.h"
-#include "drop_jump_pin.h"
 #include "jit.h"
 #include "kanegen/simulate/simulation.h"
 #include "legacy_drop_jump.h"
@@ -243,7 +241,13 @@ int main(int argc, char** argv) {
     cases.push_back(measure("td_v2_pin", "", 3, models + "pin.toml"));
   }
   // whole drop-jump simulations
-  kanegen::Model compliant(kanegen_model_drop_jump_compliant()), pin(kanegen_model_drop_jump_pin());
+  // the thesis models as kanegen run loads them: generated and compiled for this processor (JIT)
+  auto load = [&](const std::string& file) {
+    const kanegen::gen::GeneratedModel g = kanegen::gen::generate_model(models + file);
+    return kanegen::cli::compile_and_load(g.code.source, g.system.name);
+  };
+  const auto compliant_lib = load("compliant.toml"), pin_lib = load("pin.toml");
+  kanegen::Model compliant(compliant_lib->abi()), pin(pin_lib->abi());
   struct SimulationCase {
     const char* name;
     const kanegen::Model* model;
