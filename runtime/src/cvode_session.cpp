@@ -136,8 +136,9 @@ int CvodeSession::root_thunk(sunrealtype t, N_Vector y, sunrealtype* g, void* da
   return self->g_(t, y, g, self->user_);
 }
 
-// the Newton matrix I - gamma J: J by difference quotients (as CVODE's own cvLsDenseDQJac:
-// increment max(sqrt(uround) |y_j|, min_inc / ewt_j)) when CVODE asks for a fresh one (jok false)
+// the Newton matrix I - gamma J, J fresh when CVODE asks for it (jok false): the caller's
+// (set_jacobian), or by difference quotients as CVODE's own cvLsDenseDQJac (increment
+// max(sqrt(uround) |y_j|, min_inc / ewt_j))
 int CvodeSession::linsys_thunk(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix, sunbooleantype jok,
                                sunbooleantype* jcur, sunrealtype gamma, void* data, N_Vector tmp1, N_Vector tmp2,
                                N_Vector) {

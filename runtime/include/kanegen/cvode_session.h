@@ -34,7 +34,8 @@ class CvodeSession {
   const std::string& last_error() const { return last_error_; }
 
   // CVODE with `lmm` (CV_BDF or CV_ADAMS), right-hand side f(t, y, ydot, user) from (t0, y()),
-  // scalar tolerances, a dense direct linear solver (finite-difference Jacobian). second_order_nq
+  // scalar tolerances, a dense direct linear solver (difference-quotient Jacobian unless
+  // set_jacobian gives one). second_order_nq
   // > 0: y = [q (nq); u (>= nq) ...] with q' = u, and the Newton systems are solved through their
   // Schur complement of size n - nq (checked at every factorisation; the full matrix otherwise)
   // (the Jacobian then by the session's own difference quotients, CVODE's increments)

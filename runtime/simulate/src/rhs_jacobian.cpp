@@ -54,6 +54,28 @@ void SimulationRhs::contact_input_derivatives(double t, const double* y) noexcep
   }
 }
 
+// the passive moments' derivatives into dtau_dq_: on anatomical angles a = sign q + offset,
+// d tau_i / d q_k = sign_i f dm_i/da_k sign_k
+void SimulationRhs::passive_derivatives() noexcept {
+  auto anatomical = [&](int j) { return sim_.joints[j].sign * jq_[j] + sim_.joints[j].offset; };
+  for (const PassiveElement& p : sim_.passive) {
+    const double f = p.bilateral_factor;
+    if (p.law == PassiveElement::Law::riener_edrich1999) {
+      double m[3], dm[9];
+      biomech::passive_moments_riener_edrich1999_derivative(anatomical(p.joints[0]), anatomical(p.joints[1]),
+                                                            anatomical(p.joints[2]), m, dm);
+      for (int i = 0; i < 3; ++i)
+        for (int k = 0; k < 3; ++k)
+          dtau_dq_(p.joints[i], p.joints[k]) +=
+              sim_.joints[p.joints[i]].sign * f * dm[3 * i + k] * sim_.joints[p.joints[k]].sign;
+    } else {
+      const int j = p.joints[0];
+      const double s = sim_.joints[j].sign;
+      dtau_dq_(j, j) += s * f * biomech::passive_mtp_moment_allen2010_slope(anatomical(j), p.side) * s;
+    }
+  }
+}
+
 // d r / d (q, u, theta_cc) of the joints' torque inputs: actuators and passive moments on the
 // joints' angles (jq_, ju_ as evaluate() left them), then each joint's angle to its coordinate
 void SimulationRhs::joint_input_derivatives(const double* y) noexcept {
@@ -74,24 +96,7 @@ void SimulationRhs::joint_input_derivatives(const double* y) noexcept {
       biomech::net_joint_torques_direct_derivative(a.generators, act_.data(), jq_.data(), ju_.data(), nj,
                                                    dtau_dq_.data(), dtau_du_.data());
   }
-  // passive moments on anatomical angles a = sign q + offset: d tau_i / d q_k = sign_i f dm_i/da_k sign_k
-  auto anatomical = [&](int j) { return sim_.joints[j].sign * jq_[j] + sim_.joints[j].offset; };
-  for (const PassiveElement& p : sim_.passive) {
-    const double f = p.bilateral_factor;
-    if (p.law == PassiveElement::Law::riener_edrich1999) {
-      double m[3], dm[9];
-      biomech::passive_moments_riener_edrich1999_derivative(anatomical(p.joints[0]), anatomical(p.joints[1]),
-                                                            anatomical(p.joints[2]), m, dm);
-      for (int i = 0; i < 3; ++i)
-        for (int k = 0; k < 3; ++k)
-          dtau_dq_(p.joints[i], p.joints[k]) +=
-              sim_.joints[p.joints[i]].sign * f * dm[3 * i + k] * sim_.joints[p.joints[k]].sign;
-    } else {
-      const int j = p.joints[0];
-      const double s = sim_.joints[j].sign;
-      dtau_dq_(j, j) += s * f * biomech::passive_mtp_moment_allen2010_slope(anatomical(j), p.side) * s;
-    }
-  }
+  passive_derivatives();
   for (std::size_t j = 0; j < nj; ++j) {
     const int r = sim_.joints[j].torque;
     if (r < 0) continue;

@@ -92,12 +92,16 @@ void expect_contact_active(SimulationRhs& rhs, const Simulation& sim, double t, 
   EXPECT_GT(both, 0);
 }
 
+// a thesis scenario pressed `depth` into the ground at t
+void expect_pressed_jacobian_matches(testing::Scenario& s, double depth, double t, const std::string& what) {
+  SimulationRhs rhs(s.sim);
+  const std::vector<double> y = pressed(s, rhs, depth, t);
+  expect_contact_active(rhs, s.sim, t, y);
+  expect_jacobian_matches(rhs, s.model, t, y, what);
+}
+
 TEST(SimulationJacobian, CompliantInContactMatchesDifferences) {
-  auto s = testing::compliant();
-  SimulationRhs rhs(s->sim);
-  const std::vector<double> y = pressed(*s, rhs, 0.004, 0.01);
-  expect_contact_active(rhs, s->sim, 0.01, y);
-  expect_jacobian_matches(rhs, s->model, 0.01, y, "compliant, direct");
+  expect_pressed_jacobian_matches(*testing::compliant(), 0.004, 0.01, "compliant, direct");
 }
 
 TEST(SimulationJacobian, CompliantWithSecStatesMatchesDifferences) {
@@ -112,11 +116,7 @@ TEST(SimulationJacobian, CompliantWithSecStatesMatchesDifferences) {
 }
 
 TEST(SimulationJacobian, PinMatchesDifferences) {
-  auto s = testing::pin();
-  SimulationRhs rhs(s->sim);
-  const std::vector<double> y = pressed(*s, rhs, 0.004, 0.02);
-  expect_contact_active(rhs, s->sim, 0.02, y);
-  expect_jacobian_matches(rhs, s->model, 0.02, y, "pin, direct");
+  expect_pressed_jacobian_matches(*testing::pin(), 0.004, 0.02, "pin, direct");
 }
 
 TEST(SimulationJacobian, OnTheClampsRampMatchesDifferences) {

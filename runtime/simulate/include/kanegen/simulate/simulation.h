@@ -238,6 +238,7 @@ class SimulationRhs {
   void joint_torques(double t, const double* y) noexcept;
   void contact_input_derivatives(double t, const double* y) noexcept;
   void joint_input_derivatives(const double* y) noexcept;
+  void passive_derivatives() noexcept;
   void allocate_jacobian();
   void fill_jacobian(double* J) const noexcept;
   const Simulation& sim_;
