@@ -36,14 +36,15 @@ struct Case {
   long sim_rhs_evaluations = 0, sim_steps = 0, sim_jacobians = 0, sim_newton = 0;
   long sim_peak_kib = -1, sim_batch2_peak_kib = -1;  // memory added at the peak: one run, two threads
   double derive_emit_s = 0, derive_s = 0, emit_s = 0, compile_s = 0;
-  double rhs_ns = 0, mf_ns = 0, jacobian_ns = 0, differentiate_s = 0;
+  double rhs_ns = 0, mf_ns = 0, jacobian_ns = -1, differentiate_s = 0;  // jacobian_ns -1: no derivatives
   size_t operations = 0, intermediates = 0;
   double contact_time_s = 0, jump_height_m = 0;  // whole simulations
 };
 
 // best of `repeats` generations (the first one also warms GiNaC's caches); the model is the text
-// `toml`, or the file `path` when toml is empty
-Case measure(const std::string& name, const std::string& toml, int repeats, const std::string& path = "") {
+// `toml`, or the file `path` when toml is empty; with or without the first derivatives
+Case measure(const std::string& name, const std::string& toml, int repeats, const std::string& path = "",
+             bool derivatives = true) {
   using namespace kanegen;
   Case c;
   c.name = name;
@@ -52,7 +53,7 @@ Case measure(const std::string& name, const std::string& toml, int repeats, cons
   double best = 1e300;
   for (int i = 0; i < repeats; ++i) {
     auto t0 = clock_type::now();
-    g = gen::generate_model_from_spec(spec, name + ".toml");
+    g = gen::generate_model_from_spec(spec, name + ".toml", derivatives);
     double s = std::chrono::duration<double>(clock_type::now() - t0).count();
     if (s < best) {
       best = s;
@@ -110,7 +111,7 @@ Case measure(const std::string& name, const std::string& toml, int repeats, cons
     sink = sink + d.F[0];
   });
   // the generated derivatives (forcing and kinematics) at u' = M^-1 F
-  c.jacobian_ns = time_ns([&](int s) {
+  if (derivatives) c.jacobian_ns = time_ns([&](int s) {
     equation_derivatives(m, d, 0, qs[s].data(), us[s].data(), r.data(), p.data());
     sink = sink + d.dR_dq(0, 0);
   });
@@ -228,7 +229,9 @@ int main(int argc, char** argv) {
   std::vector<Case> cases;
   for (int n : chains) {
     auto chain = kanegen::reference::default_planar_chain(n);
-    cases.push_back(measure(fmt::format("chain_{}", n), kanegen::reference::planar_chain_toml(chain, fmt::format("chain_{}", n)), 3));
+    // M and F only, as SymPy's KanesMethod derives them (a serial chain's derivatives grow as n^3)
+    cases.push_back(measure(fmt::format("chain_{}", n), kanegen::reference::planar_chain_toml(chain, fmt::format("chain_{}", n)), 3,
+                            "", false));
     std::fprintf(stderr, "  measured %s\n", cases.back().name.c_str());
   }
   if (floating) {

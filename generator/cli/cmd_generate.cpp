@@ -11,7 +11,7 @@ namespace kanegen::cli {
 void add_generate_command(CLI::App& app) {
   struct Opts {
     std::string model, out_dir = ".", source_root, depfile, name;
-    bool stats = false;
+    bool stats = false, no_derivatives = false;
   };
   auto o = std::make_shared<Opts>();
   CLI::App* cmd = app.add_subcommand("generate", "derive the equations of motion of MODEL and write C++ to DIR");
@@ -21,8 +21,10 @@ void add_generate_command(CLI::App& app) {
   cmd->add_option("--depfile", o->depfile, "also write a Makefile-style list of every model file read");
   cmd->add_option("--name", o->name, "name the generated model NAME (files NAME.h/.cpp, kanegen_model_NAME)");
   cmd->add_flag("--stats", o->stats, "print sizes and timings");
+  cmd->add_flag("--no-derivatives", o->no_derivatives,
+                "leave out the first derivatives (simulations then form their Jacobians by difference quotients)");
   cmd->callback([o]() {
-    gen::GeneratedModel g = gen::generate_model(o->model, o->source_root, o->name);
+    gen::GeneratedModel g = gen::generate_model(o->model, o->source_root, o->name, !o->no_derivatives);
     gen::write_generated(g, o->out_dir, o->depfile);
     if (o->stats)
       fmt::print("{}: nq={} nu={} intermediates={} derivative intermediates={} operations={} derive={:.3f}s "

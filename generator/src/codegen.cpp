@@ -768,7 +768,7 @@ class Emitter {
     src << "void outputs(double t, const double* kg_q, const double* kg_u, const double* kg_udot, const double* kg_r,\n"
            "             const double* kg_p, double* kg_y) {\n";
     src << "  (void)t; (void)kg_q; (void)kg_u; (void)kg_udot; (void)kg_r; (void)kg_p;" << (ny ? "\n" : " (void)kg_y;\n") << y << "}\n\n";
-    src << jacobian_functions();
+    if (opt.derivatives) src << jacobian_functions();
     // output groups: each its outputs alone, with only the work they need
     std::string group_table;
     for (size_t g = 0; g < s_.output_groups.size(); ++g) {
@@ -786,7 +786,7 @@ class Emitter {
       src << "  (void)t; (void)kg_q; (void)kg_u; (void)kg_udot; (void)kg_r; (void)kg_p;\n" << function_body(targets)
           << "}\n";
       src << fmt::format("const int output_group_{}_outputs[] = {{{}}};\n", g, idx);
-      const bool jacobian = !d_.groups[g].q.empty() || og.outputs.empty();
+      const bool jacobian = opt.derivatives && (!d_.groups[g].q.empty() || og.outputs.empty());
       if (jacobian) src << group_jacobian(g);
       src << "\n";
       group_table += fmt::format("    {{{}, {}, output_group_{}_outputs, output_group_{}, {}}},\n", c_string(og.name),
@@ -814,7 +814,7 @@ class Emitter {
     src << fmt::format("    q_initial, u_initial, {},\n", need_udot ? 1 : 0);
     src << "    mass_matrix_forcing, mass_matrix, kinematics, outputs, solve_mass_matrix,\n";
     src << fmt::format("    {}, {},\n", s_.output_groups.size(), group_table.empty() ? "nullptr" : "output_groups");
-    src << "    forcing_jacobian, kinematics_jacobian,\n};\n\n";
+    src << (opt.derivatives ? "    forcing_jacobian, kinematics_jacobian,\n};\n\n" : "    nullptr, nullptr,\n};\n\n");
     src << "}  // namespace\n\n";
     src << fmt::format("extern \"C\" const kanegen_model_abi* kanegen_model_{}(void) {{ return &model_abi; }}\n", name);
     src << "#ifdef KANEGEN_MODEL_SHARED\n"

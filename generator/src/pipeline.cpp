@@ -22,7 +22,7 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }
 }  // namespace
 
-GeneratedModel generate_model_from_spec(const ModelSpec& spec, const std::string& source_label) {
+GeneratedModel generate_model_from_spec(const ModelSpec& spec, const std::string& source_label, bool derivatives) {
   GeneratedModel g;
   auto t0 = std::chrono::steady_clock::now();
   g.spec = spec;
@@ -30,10 +30,10 @@ GeneratedModel generate_model_from_spec(const ModelSpec& spec, const std::string
   g.equations = kanes_method(g.system);
   g.derive_seconds = seconds_since(t0);
   auto t1 = std::chrono::steady_clock::now();
-  g.derivatives = differentiate(g.system, g.equations);
+  if (derivatives) g.derivatives = differentiate(g.system, g.equations);
   g.differentiate_seconds = seconds_since(t1);
   auto t2 = std::chrono::steady_clock::now();
-  g.code = emit_cpp(g.system, g.equations, g.derivatives, EmitOptions{source_label});
+  g.code = emit_cpp(g.system, g.equations, g.derivatives, EmitOptions{source_label, derivatives});
   g.emit_seconds = seconds_since(t2);
   return g;
 }
@@ -46,7 +46,8 @@ ModelSpec load_any_model_spec(const std::string& model_path, std::vector<std::st
   return imported_model_spec(im);
 }
 
-GeneratedModel generate_model(const std::string& model_path, const std::string& source_root, const std::string& name) {
+GeneratedModel generate_model(const std::string& model_path, const std::string& source_root, const std::string& name,
+                              bool derivatives) {
   auto t0 = std::chrono::steady_clock::now();
   std::vector<std::string> warnings;
   ModelSpec spec = load_any_model_spec(model_path, &warnings);
@@ -54,7 +55,7 @@ GeneratedModel generate_model(const std::string& model_path, const std::string& 
   double parse_s = seconds_since(t0);
   std::string label = model_path;
   if (!source_root.empty()) label = fs::relative(fs::absolute(model_path), fs::absolute(source_root)).generic_string();
-  GeneratedModel g = generate_model_from_spec(spec, label);
+  GeneratedModel g = generate_model_from_spec(spec, label, derivatives);
   g.derive_seconds += parse_s;
   g.warnings = warnings;
   return g;

@@ -113,6 +113,19 @@ TEST_P(Derivatives, OutputGroupsMatchCentralDifferences) {
   }
 }
 
+TEST(DerivativesLeftOut, NullInTheInterfaceAndNoneComputed) {
+  const gen::GeneratedModel g = gen::generate_model_from_spec(
+      gen::load_model_spec(std::string(KANEGEN_SOURCE_DIR) + "/models/pendulum/pendulum.toml"), "pendulum.toml", false);
+  EXPECT_TRUE(g.derivatives.intermediates.empty());
+  const auto lib = cli::compile_and_load(g.code.source, "pendulum_without_derivatives");
+  const Model m(lib->abi());
+  EXPECT_EQ(m.abi().forcing_jacobian, nullptr);
+  EXPECT_EQ(m.abi().kinematics_jacobian, nullptr);
+  Data d(m);
+  const std::vector<double> q{0.3}, u{0.1}, p = m.default_parameters();
+  EXPECT_FALSE(equation_derivatives(m, d, 0, q.data(), u.data(), nullptr, p.data()));
+}
+
 INSTANTIATE_TEST_SUITE_P(EveryModel, Derivatives,
                          ::testing::Values(kanegen_model_pendulum, kanegen_model_double_pendulum,
                                            kanegen_model_mass_spring_damper, kanegen_model_rigid_body_3d,

@@ -16,6 +16,7 @@ namespace kanegen::gen {
 
 struct EmitOptions {
   std::string source_label;  // the model file as named in the banner (e.g. models/x/x.toml)
+  bool derivatives = true;   // emit the first derivatives (derivatives.h); else their ABI entries are null
 };
 
 struct GeneratedCode {

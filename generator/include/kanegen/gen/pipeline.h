@@ -33,8 +33,10 @@ ModelSpec load_any_model_spec(const std::string& model_path, std::vector<std::st
 // source_root: when not empty, the banner names the model file relative to it
 // name: when not empty, replaces the model's own name (a C identifier)
 GeneratedModel generate_model(const std::string& model_path, const std::string& source_root = "",
-                              const std::string& name = "");
-GeneratedModel generate_model_from_spec(const ModelSpec& spec, const std::string& source_label);
+                              const std::string& name = "", bool derivatives = true);
+// derivatives: also the first derivatives for the implicit integrator (derivatives.h); without them
+// simulations form their Jacobians by difference quotients
+GeneratedModel generate_model_from_spec(const ModelSpec& spec, const std::string& source_label, bool derivatives = true);
 
 // write <dir>/<name>.h and <dir>/<name>.cpp (and a Makefile-style depfile listing every model
 // file read, when depfile is not empty); each file is written to a temporary and renamed, so an
