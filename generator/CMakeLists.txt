@@ -4,6 +4,10 @@ add_library(kanegen_generator
   src/system.cpp
   src/expression_syntax.cpp
   src/kane.cpp
+  src/chain_rule.cpp
+  src/dual.cpp
+  src/constraints.cpp
+  src/linearize.cpp
   src/codegen.cpp
   src/pipeline.cpp
   src/autolev/lexer.cpp
@@ -42,6 +46,7 @@ add_executable(kanegen
   cli/cmd_simulate.cpp
   cli/state.cpp
   cli/cmd_eval.cpp
+  cli/cmd_linearize.cpp
   cli/cmd_spectral.cpp
   cli/cmd_import.cpp
   cli/cmd_compare.cpp

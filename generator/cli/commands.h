@@ -9,6 +9,7 @@ void add_generate_command(CLI::App& app);
 void add_cache_command(CLI::App& app);
 void add_simulate_command(CLI::App& app);
 void add_eval_command(CLI::App& app);
+void add_linearize_command(CLI::App& app);
 void add_import_command(CLI::App& app);
 void add_compare_command(CLI::App& app);
 void add_run_command(CLI::App& app);

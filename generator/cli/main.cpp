@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   kanegen::cli::add_diagnose_command(app);
   kanegen::cli::add_synthesize_command(app);
   kanegen::cli::add_eval_command(app);
+  kanegen::cli::add_linearize_command(app);
   kanegen::cli::add_import_command(app);
   kanegen::cli::add_compare_command(app);
   kanegen::cli::add_spectral_command(app);

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "kanegen/gen/constraints.h"
 #include "vec3.h"
 
 namespace kanegen::gen {
@@ -48,6 +49,7 @@ class KanesMethod {
     split_kinematic_equations();
     frame_kinematics();
     point_kinematics();
+    constraint_rows();
     equations_of_motion();
     outputs();
     eq_.kinematics = s_.qdot;
@@ -199,6 +201,33 @@ class KanesMethod {
       Vec3 acc = add(add(cross(f.alpha0, p.s), cross(f.w, cross(f.w, p.s))), add(scale(2, cross(f.w, sdot)), sdd0));
       k.a0 = define(add(b.a0, mul(f.R, acc)));
       pk_[i] = std::move(k);
+    }
+  }
+
+  // each constraint's rows (constraints.h): configuration ones with their rates, motion ones as
+  // written, a rolling disc's contact point on the plane and its material velocity
+  void constraint_rows() {
+    for (const Constraint& c : s_.constraints) {
+      if (c.kind == Constraint::Kind::rolling) {
+        const Body& b = s_.bodies[c.body];
+        RollingContact k = rolling_contact(c, fk_[b.frame].R, fk_[b.frame].w, pk_[c.centre].r, pk_[c.centre].v);
+        Vec3 v = define(k.velocity);
+        int in_plane = 0;
+        for (int axis = 0; axis < 3; ++axis)
+          if (axis != c.normal_axis && in_plane < 2) eq_.velocity_constraints.push_back(v[axis]), ++in_plane;
+        if (c.speeds.size() == 3) eq_.velocity_constraints.push_back(v[c.normal_axis]);
+        if (c.coordinate >= 0) {
+          eq_.configuration_constraints.push_back(define(k.position[c.normal_axis]));
+          eq_.dependent_coordinates.push_back(c.coordinate);
+        }
+      } else if (c.kind == Constraint::Kind::configuration) {
+        eq_.configuration_constraints.push_back(c.expr);
+        eq_.dependent_coordinates.push_back(c.coordinate);
+        eq_.velocity_constraints.push_back(full(rate(c.expr)));
+      } else {
+        eq_.velocity_constraints.push_back(c.expr);
+      }
+      for (int u : c.speeds) eq_.dependent_speeds.push_back(u);
     }
   }
 

@@ -3,6 +3,7 @@
 #include "kanegen/atomic_file.h"
 
 #include "kanegen/gen/autolev.h"
+#include "kanegen/gen/constraints.h"
 
 #include <chrono>
 #include <cstdio>
@@ -28,6 +29,7 @@ GeneratedModel generate_model_from_spec(const ModelSpec& spec, const std::string
   g.spec = spec;
   g.system = build_system(g.spec);
   g.equations = kanes_method(g.system);
+  reduce_to_independent_speeds(g.system, g.equations);
   g.derive_seconds = seconds_since(t0);
   auto t1 = std::chrono::steady_clock::now();
   g.code = emit_cpp(g.system, g.equations, EmitOptions{source_label});

@@ -41,7 +41,8 @@ namespace fs = std::filesystem;
 // the element kinds a model file holds, in the order they are merged
 const std::vector<std::string> kKinds = {"parameter", "constant", "coordinate", "input",  "variable",
                                          "frame",     "body",     "point",      "joint",  "force",
-                                         "torque",    "spring",   "torsional_spring", "output", "output_group"};
+                                         "torque",    "spring",   "torsional_spring", "output", "output_group",
+                                         "constraint"};
 
 SourceLoc loc_of(const toml::node& n, const std::string& fallback_file) {
   const auto& s = n.source();
@@ -506,6 +507,54 @@ OutputSpec output_spec(const Element& e, const std::string& newtonian) {
   return o;
 }
 
+// [[constraint]]: the keys of its type only
+ConstraintSpec constraint_spec(const Element& e) {
+  Fields f(e);
+  f.only({"type", "expr", "coordinate", "speeds", "body", "centre", "axis", "radius", "normal"});
+  ConstraintSpec c;
+  c.name = e.name;
+  c.loc = e.loc;
+  c.type = f.str("type", "", true);
+  static const std::map<std::string, std::set<std::string>> keys = {
+      {"configuration", {"expr", "coordinate", "speeds"}},
+      {"motion", {"expr", "speeds"}},
+      {"rolling", {"coordinate", "speeds", "body", "centre", "axis", "radius", "normal"}}};
+  auto k = keys.find(c.type);
+  if (k == keys.end())
+    throw ModelError(f.loc("type"), fmt::format("constraint '{}': unknown type '{}' (configuration, motion, rolling)",
+                                                e.name, c.type));
+  for (const char* key : {"expr", "coordinate", "speeds", "body", "centre", "axis", "radius", "normal"}) {
+    if (!f.has(key)) continue;
+    if (!k->second.count(key))
+      throw ModelError(f.loc(key), fmt::format("constraint '{}': '{}' does not apply to a {} constraint", e.name, key,
+                                               c.type));
+    c.key_loc[key] = f.loc(key);
+  }
+  c.expr = f.expr("expr", c.type != "rolling");
+  c.coordinate = f.str("coordinate", "", c.type == "configuration");
+  c.speeds = f.strings("speeds");
+  c.body = f.str("body", "", c.type == "rolling");
+  c.centre = f.str("centre");
+  c.axis = f.axis("axis", 'y');
+  c.radius = f.expr("radius", c.type == "rolling");
+  c.normal = f.str("normal", "z");
+  static const std::set<std::string> normals = {"x", "y", "z", "-x", "-y", "-z"};
+  if (!normals.count(c.normal))
+    throw ModelError(f.loc("normal"), fmt::format("constraint '{}': 'normal' is a newtonian axis: x, y, z, -x, -y or -z",
+                                                  e.name));
+  size_t want_min = c.type == "rolling" ? 2 : (c.type == "configuration" ? 0 : 1);
+  size_t want_max = c.type == "rolling" ? 3 : 1;
+  if (c.speeds.size() < want_min || c.speeds.size() > want_max)
+    throw ModelError(f.has("speeds") ? f.loc("speeds") : e.loc,
+                     fmt::format("constraint '{}': a {} constraint names {} dependent speed{} in 'speeds'", e.name, c.type,
+                                 c.type == "rolling" ? "2 (in-plane) or 3 (and normal)" : "1",
+                                 c.type == "rolling" ? "s" : ""));
+  if (c.type == "rolling" && !c.coordinate.empty() && c.speeds.size() != 3)
+    throw ModelError(f.loc("coordinate"), fmt::format("constraint '{}': a contact held on the plane by 'coordinate' "
+                                                      "needs a third dependent speed (the normal one)", e.name));
+  return c;
+}
+
 ModelSpec build_spec(Merged& m, const std::string& path) {
   ModelSpec s;
   s.file = path;
@@ -764,6 +813,7 @@ ModelSpec build_spec(Merged& m, const std::string& path) {
         throw ModelError(e.loc, fmt::format("output_group '{}': 'outputs' must name at least one output", e.name));
       s.output_groups.push_back(g);
     });
+  for (const Element& e : m.by_kind["constraint"]) collect(errors, [&] { s.constraints.push_back(constraint_spec(e)); });
   if (errors.size() == 1) throw errors.front();
   if (!errors.empty()) throw ModelErrors(errors);
   return s;

@@ -56,6 +56,8 @@ class Builder {
     build_outputs();
     attempt("elastic_energy", [&] { check_elastic_energy_defined(); });
     build_output_groups();
+    for (const auto& c : spec_.constraints) attempt(c.name, [&] { build_constraint(c); });
+    attempt("constraints", [&] { check_dependent_speeds(); });
     throw_if_errors();
     check_coordinates_used();
     return std::move(sys_);
@@ -863,6 +865,69 @@ class Builder {
         }
         sys_.output_groups.push_back(og);
       });
+  }
+
+  // ---- constraints ---------------------------------------------------------------------------
+  int speed_index(const std::string& name, const SourceLoc& loc, const std::string& what) {
+    for (size_t i = 0; i < sys_.u.size(); ++i)
+      if (sys_.u_names[i] == name) return static_cast<int>(i);
+    unknown_name(name, loc, fmt::format("{}: '{}' is not a speed", what, name));
+  }
+  void build_constraint(const ConstraintSpec& c) {
+    std::string what = fmt::format("constraint '{}'", c.name);
+    Constraint k;
+    k.name = c.name;
+    k.loc = c.loc;
+    if (!c.coordinate.empty()) {
+      auto q = q_index_.find(c.coordinate);
+      if (q == q_index_.end())
+        unknown_name(c.coordinate, c.at("coordinate"), fmt::format("{}: '{}' is not a coordinate", what, c.coordinate));
+      k.coordinate = q->second;
+    }
+    for (const auto& u : c.speeds) k.speeds.push_back(speed_index(u, c.at("speeds"), what));
+    if (c.type == "configuration") {
+      k.kind = Constraint::Kind::configuration;
+      k.expr = parse(c.expr, kGeometry, what);
+      if (!k.expr.has(sys_.q[k.coordinate]))
+        throw ModelError(c.at("coordinate"), fmt::format("{}: the expression does not depend on '{}'", what, c.coordinate));
+      if (k.speeds.empty()) k.speeds.push_back(speed_index(spec_.coordinates[coordinate_spec_index(c.coordinate)].speed,
+                                                           c.at("coordinate"), what));
+    } else if (c.type == "motion") {
+      k.kind = Constraint::Kind::motion;
+      k.expr = parse(c.expr, kKinematic, what);
+      for (const auto& u : sys_.u)
+        for (const auto& v : sys_.u)
+          if (k.expr.diff(u).has(v))
+            throw ModelError(c.expr.loc, fmt::format("{}: the expression is not linear in the speeds ('{}')", what,
+                                                     u.get_name()));
+    } else {
+      k.kind = Constraint::Kind::rolling;
+      auto b = body_index_.find(c.body);
+      if (b == body_index_.end()) unknown_name(c.body, c.at("body"), fmt::format("{}: unknown body '{}'", what, c.body));
+      k.body = b->second;
+      k.centre = c.centre.empty() ? sys_.bodies[k.body].mass_centre : resolve_point_or_origin(c.centre, c.at("centre"));
+      k.axis = c.axis - 'x';
+      k.radius = parse(c.radius, kStatic, what + " radius");
+      k.normal_sign = c.normal[0] == '-' ? -1 : 1;
+      k.normal_axis = c.normal.back() - 'x';
+    }
+    sys_.constraints.push_back(k);
+  }
+  size_t coordinate_spec_index(const std::string& name) const {
+    for (size_t i = 0; i < spec_.coordinates.size(); ++i)
+      if (spec_.coordinates[i].name == name) return i;
+    return 0;
+  }
+  // every dependent speed is named once, and some speed stays independent
+  void check_dependent_speeds() {
+    std::map<int, std::string> owner;
+    for (const auto& c : sys_.constraints)
+      for (int u : c.speeds)
+        if (!owner.emplace(u, c.name).second)
+          throw ModelError(c.loc, fmt::format("constraint '{}': the speed '{}' is already the dependent speed of "
+                                              "constraint '{}'", c.name, sys_.u_names[u], owner[u]));
+    if (!owner.empty() && owner.size() == sys_.u.size())
+      throw ModelError(sys_.constraints.back().loc, "the constraints leave no independent speed");
   }
 
   int resolve_point_or_origin(const std::string& name, const SourceLoc& loc) {

@@ -30,10 +30,18 @@ struct Equations {
   std::vector<GiNaC::ex> forcing;           // nu
   std::vector<GiNaC::ex> kinematics;        // nq: G
   std::vector<GiNaC::ex> outputs;           // ny
+  // constraints (constraints.h), each held at 0: configuration constraints of (q, t, p), one per
+  // dependent coordinate, and velocity constraints linear in u, one per dependent speed (the
+  // configuration constraints' rates among them)
+  std::vector<GiNaC::ex> configuration_constraints;  // n_config
+  std::vector<GiNaC::ex> velocity_constraints;       // n_dependent
+  std::vector<int> dependent_coordinates;            // n_config: indices into System::q
+  std::vector<int> dependent_speeds;                 // n_dependent: indices into System::u before the reduction
 };
 
-// Kane's method for a holonomic system with independent speeds (q' linear in u, which
-// build_system has checked)
+// Kane's method with every speed independent (q' linear in u, which build_system has checked);
+// a system's constraints come out as rows in Equations, for reduce_to_independent_speeds
+// (constraints.h)
 Equations kanes_method(const System& system);
 
 }  // namespace kanegen::gen

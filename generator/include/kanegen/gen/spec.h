@@ -204,6 +204,28 @@ struct OutputGroupSpec {
   SourceLoc loc;
 };
 
+// a constraint on the motion, held by dependent speeds (SymPy's KanesMethod u_dependent): a
+// configuration constraint f(q, t) = 0, a motion constraint f(q, u, t) = 0 linear in u, or a disc
+// rolling without slip on a newtonian plane through the origin
+struct ConstraintSpec {
+  std::string name, type;          // "configuration", "motion" or "rolling"
+  ExprText expr;                   // configuration, motion: the expression held at 0
+  std::string coordinate;          // configuration: the dependent coordinate; rolling: optional, the one
+                                   // the contact's height fixes
+  std::vector<std::string> speeds; // the dependent speeds: configuration 1 (default: the coordinate's
+                                   // speed), motion 1, rolling 2 (in-plane) or 3 (and the normal)
+  std::string body, centre;        // rolling: the disc and its centre point (default: its mass centre)
+  char axis = 'y';                 // rolling: the disc's axis in the body's frame
+  ExprText radius;                 // rolling
+  std::string normal = "z";        // rolling: the plane's normal away from the ground, newtonian: x, -x, y, ...
+  SourceLoc loc;
+  std::map<std::string, SourceLoc> key_loc;  // where each key given is
+  const SourceLoc& at(const std::string& key) const {
+    auto it = key_loc.find(key);
+    return it == key_loc.end() ? loc : it->second;
+  }
+};
+
 // a coordinate frozen at a value: it leaves q (and its speed leaves u); every expression sees the value
 struct FixedCoordinateSpec {
   std::string name;
@@ -234,6 +256,7 @@ struct ModelSpec {
   std::vector<TorsionalSpringSpec> torsional_springs;
   std::vector<OutputSpec> outputs;
   std::vector<OutputGroupSpec> output_groups;
+  std::vector<ConstraintSpec> constraints;
 };
 
 // read a model file and everything it includes; throws ModelError

@@ -93,6 +93,22 @@ struct OutputGroup {  // outputs the generated code evaluates together, by index
   std::vector<int> outputs;
 };
 
+// a constraint held by dependent speeds (constraints.h): a configuration constraint expr(q, t) = 0,
+// a motion constraint expr(q, u, t) = 0 linear in u, or a disc rolling without slip on the
+// newtonian plane through the origin normal to `normal_axis`
+struct Constraint {
+  std::string name;
+  enum class Kind { configuration, motion, rolling } kind = Kind::motion;
+  GiNaC::ex expr;           // configuration, motion
+  int coordinate = -1;      // the dependent coordinate (configuration; rolling: the contact's height), or -1
+  std::vector<int> speeds;  // the dependent speeds, one per velocity row (rolling: in-plane, then normal)
+  int body = -1, centre = -1;  // rolling: the disc and its centre point
+  int axis = 1;                // rolling: the disc's axis in the body's frame (0 x, 1 y, 2 z)
+  GiNaC::ex radius;
+  int normal_axis = 2, normal_sign = 1;  // rolling: the plane's normal away from the ground
+  SourceLoc loc;
+};
+
 // the validated symbolic system
 struct System {
   std::string name, description, source;
@@ -115,6 +131,11 @@ struct System {
   std::vector<TorsionalSpring> torsional_springs;
   std::vector<Output> outputs;
   std::vector<OutputGroup> output_groups;
+  std::vector<Constraint> constraints;
+  // after the constraints' reduction (constraints.h): u, u_names, udot and u_initial hold the
+  // independent speeds only; the dependent ones, expressions of q and u, are these
+  std::vector<GiNaC::realsymbol> u_dependent, udot_dependent;
+  std::vector<std::string> u_dependent_names;
   GiNaC::realsymbol kinetic_energy{"kinetic_energy"}, gravity_energy{"gravity_energy"}, elastic_energy{"elastic_energy"};
 };
 
