@@ -5,6 +5,7 @@ add_subdirectory(generator)
 add_subdirectory(runtime)
 add_subdirectory(models)
 add_subdirectory(cli)
+add_subdirectory(examples)
 
 # examples against their stored output
 add_test(NAME example.double_pendulum

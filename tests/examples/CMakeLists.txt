@@ -1,0 +1,2 @@
+# examples against independent references
+add_subdirectory(bicycle)
