@@ -205,7 +205,12 @@ class KanesMethod {
   }
 
   // each constraint's rows (constraints.h): configuration ones with their rates, motion ones as
-  // written, a rolling disc's contact point on the plane and its material velocity
+  // written, a rolling disc's contact point on the plane and its material velocity. A
+  // configuration constraint's velocity row is f' + k f (k its stabilisation), so that a drift of
+  // f in integration decays as f' = -k f; where f = 0 it is f' itself.
+  static ex stabilisation(const Constraint& c) {
+    return c.stabilisation == 0 ? ex(0) : ex(GiNaC::numeric(c.stabilisation));
+  }
   void constraint_rows() {
     for (const Constraint& c : s_.constraints) {
       if (c.kind == Constraint::Kind::rolling) {
@@ -215,15 +220,17 @@ class KanesMethod {
         int in_plane = 0;
         for (int axis = 0; axis < 3; ++axis)
           if (axis != c.normal_axis && in_plane < 2) eq_.velocity_constraints.push_back(v[axis]), ++in_plane;
-        if (c.speeds.size() == 3) eq_.velocity_constraints.push_back(v[c.normal_axis]);
+        ex height = define(k.position[c.normal_axis]);
+        if (c.speeds.size() == 3)
+          eq_.velocity_constraints.push_back(v[c.normal_axis] + (c.coordinate >= 0 ? stabilisation(c) * height : ex(0)));
         if (c.coordinate >= 0) {
-          eq_.configuration_constraints.push_back(define(k.position[c.normal_axis]));
+          eq_.configuration_constraints.push_back(height);
           eq_.dependent_coordinates.push_back(c.coordinate);
         }
       } else if (c.kind == Constraint::Kind::configuration) {
         eq_.configuration_constraints.push_back(c.expr);
         eq_.dependent_coordinates.push_back(c.coordinate);
-        eq_.velocity_constraints.push_back(full(rate(c.expr)));
+        eq_.velocity_constraints.push_back(full(rate(c.expr)) + stabilisation(c) * c.expr);
       } else {
         eq_.velocity_constraints.push_back(c.expr);
       }

@@ -510,20 +510,20 @@ OutputSpec output_spec(const Element& e, const std::string& newtonian) {
 // [[constraint]]: the keys of its type only
 ConstraintSpec constraint_spec(const Element& e) {
   Fields f(e);
-  f.only({"type", "expr", "coordinate", "speeds", "body", "centre", "axis", "radius", "normal"});
+  f.only({"type", "expr", "coordinate", "speeds", "body", "centre", "axis", "radius", "normal", "stabilisation"});
   ConstraintSpec c;
   c.name = e.name;
   c.loc = e.loc;
   c.type = f.str("type", "", true);
   static const std::map<std::string, std::set<std::string>> keys = {
-      {"configuration", {"expr", "coordinate", "speeds"}},
+      {"configuration", {"expr", "coordinate", "speeds", "stabilisation"}},
       {"motion", {"expr", "speeds"}},
-      {"rolling", {"coordinate", "speeds", "body", "centre", "axis", "radius", "normal"}}};
+      {"rolling", {"coordinate", "speeds", "body", "centre", "axis", "radius", "normal", "stabilisation"}}};
   auto k = keys.find(c.type);
   if (k == keys.end())
     throw ModelError(f.loc("type"), fmt::format("constraint '{}': unknown type '{}' (configuration, motion, rolling)",
                                                 e.name, c.type));
-  for (const char* key : {"expr", "coordinate", "speeds", "body", "centre", "axis", "radius", "normal"}) {
+  for (const char* key : {"expr", "coordinate", "speeds", "body", "centre", "axis", "radius", "normal", "stabilisation"}) {
     if (!f.has(key)) continue;
     if (!k->second.count(key))
       throw ModelError(f.loc(key), fmt::format("constraint '{}': '{}' does not apply to a {} constraint", e.name, key,
@@ -538,6 +538,9 @@ ConstraintSpec constraint_spec(const Element& e) {
   c.axis = f.axis("axis", 'y');
   c.radius = f.expr("radius", c.type == "rolling");
   c.normal = f.str("normal", "z");
+  c.stabilisation = f.number("stabilisation", 10);
+  if (!(c.stabilisation >= 0))
+    throw ModelError(f.loc("stabilisation"), fmt::format("constraint '{}': 'stabilisation' is a rate >= 0 (1/s)", e.name));
   static const std::set<std::string> normals = {"x", "y", "z", "-x", "-y", "-z"};
   if (!normals.count(c.normal))
     throw ModelError(f.loc("normal"), fmt::format("constraint '{}': 'normal' is a newtonian axis: x, y, z, -x, -y or -z",

@@ -878,6 +878,7 @@ class Builder {
     Constraint k;
     k.name = c.name;
     k.loc = c.loc;
+    k.stabilisation = c.stabilisation;
     if (!c.coordinate.empty()) {
       auto q = q_index_.find(c.coordinate);
       if (q == q_index_.end())

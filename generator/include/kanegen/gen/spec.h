@@ -218,6 +218,8 @@ struct ConstraintSpec {
   char axis = 'y';                 // rolling: the disc's axis in the body's frame
   ExprText radius;                 // rolling
   std::string normal = "z";        // rolling: the plane's normal away from the ground, newtonian: x, -x, y, ...
+  double stabilisation = 10;       // configuration, rolling with a coordinate: the rate (1/s) at which a drift
+                                   // of the configuration constraint decays (f' = -rate f; 0: none)
   SourceLoc loc;
   std::map<std::string, SourceLoc> key_loc;  // where each key given is
   const SourceLoc& at(const std::string& key) const {

@@ -106,6 +106,7 @@ struct Constraint {
   int axis = 1;                // rolling: the disc's axis in the body's frame (0 x, 1 y, 2 z)
   GiNaC::ex radius;
   int normal_axis = 2, normal_sign = 1;  // rolling: the plane's normal away from the ground
+  double stabilisation = 0;  // a configuration constraint's velocity row is f' + stabilisation f
   SourceLoc loc;
 };
 
