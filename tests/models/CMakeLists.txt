@@ -1,5 +1,6 @@
 # model tests: textbook closed forms, a second formulation (RNEA), conservation by integration
-add_executable(kanegen_model_tests textbook_test.cpp chain_test.cpp conservation_test.cpp drop_jump_test.cpp)
+add_executable(kanegen_model_tests textbook_test.cpp chain_test.cpp conservation_test.cpp drop_jump_test.cpp
+  constrained_test.cpp)
 target_include_directories(kanegen_model_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(kanegen_model_tests PRIVATE kanegen::jit GTest::gtest_main
   kanegen::model_pendulum kanegen::model_double_pendulum kanegen::model_mass_spring_damper
