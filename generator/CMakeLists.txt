@@ -21,6 +21,7 @@ add_library(kanegen_generator
   src/autolev/assignments.cpp
   src/autolev/resolve.cpp
   src/autolev/writer.cpp
+  src/autolev/constraints.cpp
   src/autolev/import.cpp
 )
 add_library(kanegen::generator ALIAS kanegen_generator)

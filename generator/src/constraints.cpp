@@ -1,6 +1,8 @@
 // Constraints: rolling contact rows, the reduction to independent speeds, consistent configurations.
 #include "kanegen/gen/constraints.h"
 
+#include <random>
+
 #include <fmt/format.h>
 
 #include "chain_rule.h"
@@ -124,12 +126,39 @@ class Reduction {
     Substitution at_zero(table_, zero);
     std::vector<ex> rhs(m);
     for (size_t r = 0; r < m; ++r) rhs[r] = table_.define(-at_zero(eq_.velocity_constraints[r]));
-    DualEvaluator at_initial(eq_, leaves_at(s_, working_numbers(s_.q_initial), 0, working_numbers(s_.p_defaults)), {});
-    NumMatrix Bn(m, std::vector<numeric>(m));
-    for (size_t r = 0; r < m; ++r)
-      for (size_t c = 0; c < m; ++c) Bn[r][c] = at_initial(B[r][c]).v;
+    NumMatrix Bn = pivot_values(B);
     std::vector<ex> x = eliminate(table_, B, rhs, Bn, s_.source);
     for (size_t c = 0; c < m; ++c) table_.add(s_.u[dep_[c]], x[c]);
+  }
+
+  // B's values at the initial state; where it cannot be evaluated there (a coordinate at a
+  // singular value) or a column is zero, at a fixed pseudo-random state instead
+  NumMatrix pivot_values(const std::vector<std::vector<ex>>& B) {
+    auto values = [&](const Leaves& at) {
+      DualEvaluator f(eq_, at, {});
+      NumMatrix n(B.size(), std::vector<numeric>(B.size()));
+      for (size_t r = 0; r < B.size(); ++r)
+        for (size_t c = 0; c < B.size(); ++c) n[r][c] = f(B[r][c]).v;
+      for (size_t c = 0; c < B.size(); ++c) {
+        bool nonzero = false;
+        for (size_t r = 0; r < B.size(); ++r) nonzero = nonzero || !n[r][c].is_zero();
+        if (!nonzero) throw std::runtime_error("a zero column");
+      }
+      return n;
+    };
+    try {
+      return values(leaves_at(s_, working_numbers(s_.q_initial), 0, working_numbers(s_.p_defaults)));
+    } catch (const std::exception&) {
+      std::mt19937 rng(11);
+      std::uniform_real_distribution<double> d(0.2, 1.3);
+      std::vector<double> q(s_.q.size()), p = s_.p_defaults;
+      for (auto& x : q) x = d(rng);
+      for (auto& x : p)
+        if (x == 0) x = d(rng);
+      Leaves at = leaves_at(s_, working_numbers(q), 0, working_numbers(p));
+      for (const auto& u : s_.u) at[u] = working_number(d(rng));
+      return values(at);
+    }
   }
 
   // A = du_d/du_i and a_d, the velocity part of u_d' (q' = G, u_i' = 0)

@@ -18,6 +18,11 @@ void StatementReader::assignment(const Statement& s, size_t eq) {
   const Token& second = s.tokens[1];
   if (second.kind == Token::name && eq > 1) return unknown_command(s);  // CONSTANS g = 9.81
   if (second.is("[")) {
+    if (head == "zero" && rhs_p.at_end() == false && lower(s.tokens[eq + 1].text) == "config") {
+      l_.note(at(first), "ZERO[i] = CONFIG[j]: the configuration constraint appended to Kane's equations (for "
+                         "Autolev's linearisation); kanegen holds it through the DEPENDENT rows, its rate");
+      return;
+    }
     if (head == "zero")
       l_.error(at(first), "ZERO[i] = ...: equations written by hand (constraints or extra equations) are not supported");
     l_.unsupported(at(first), fmt::format("'{}[...] = ...': matrix elements (such as a linearisation) are not supported", first.text));

@@ -182,6 +182,12 @@ class Listing {
   std::vector<std::string> dt_pending;
   bool resolving = false;
 
+  // constraints (autolev/constraints.cpp): the DEPENDENT[i] rows as the named variables
+  // DEPENDENT_i, and the dependent speeds CONSTRAIN names (a motion variable's key with its
+  // primes, "q1'", or a speed's key)
+  std::vector<std::pair<std::string, Where>> dependent_rows, dependent_speeds;
+  Where constrain_at;
+
   // what resolution finds (resolve.cpp)
   std::map<std::string, ex> coordinate;  // coordinate key -> q'
   std::map<std::string, std::string> speed_of;  // coordinate key -> speed name

@@ -25,10 +25,9 @@ bool no_effect(const std::string& h) {
                     "run", "list", "write", "new", "cls"});
 }
 
-// statements that add constraints: importing without them would be a different system
-bool constraint(const std::string& h) {
-  return one_of(h, {"dependent", "constrain", "auxiliary", "config", "configuration", "zee_not", "kindiffs"});
-}
+// statements that add constraints kanegen does not import: without them the listing would be a
+// different system (DEPENDENT, CONSTRAIN, CONFIG and ZEE_NOT are read in autolev/constraints.cpp)
+bool constraint(const std::string& h) { return one_of(h, {"auxiliary", "configuration", "kindiffs"}); }
 
 size_t edit_distance(const std::string& a, const std::string& b) {
   std::vector<size_t> row(b.size() + 1);
@@ -53,7 +52,8 @@ const std::vector<std::string>& known_commands() {
       "specified", "mass",     "inertia",  "simprot", "v2pts",    "a2pts",     "gravity",   "force",
       "torque",    "zero",     "kane",     "input",   "output",   "units",     "unitsystem", "autoz",
       "autorhs",   "save",     "code",     "solve",   "encode",   "angvel",    "exit",      "overwrite",
-      "beepsound", "pause",    "digits",   "display", "dependent", "constrain", "auxiliary", "imaginary"};
+      "beepsound", "pause",    "digits",   "display", "dependent", "constrain", "auxiliary", "imaginary",
+      "config",    "zee_not"};
   return names;
 }
 
@@ -101,6 +101,7 @@ bool StatementReader::statement(const Statement& s) {
   ev_.declare_unknown = false;
   const Token& first = s.tokens[0];
   std::string head = first.kind == Token::name ? lower(first.text) : "";
+  if (constraint_statement(head, s, assignment_at(s))) return true;
   if (size_t eq = assignment_at(s)) {
     // CONSTANTS g = 9.81, MASS A = mA, INPUT x = 1, UNITS [x] = m: values in a command, not assignments
     const Token& second = s.tokens[1];

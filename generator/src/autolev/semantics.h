@@ -51,6 +51,10 @@ class StatementReader {
   void load_assignment(const std::string& on, bool torque, const std::string& op, Where w, const Vec& val);
   void matrix_assignment(const Token& name, const Expr& rhs);
   void zero_assignment(const Statement& s, const std::string& op, const Expr& rhs);
+  // constraints (autolev/constraints.cpp)
+  bool constraint_statement(const std::string& head, const Statement& s, size_t eq);
+  void indexed_assignment(const std::string& head, const Statement& s, size_t eq);
+  void constrain(const Statement& s);
   void unknown_command(const Statement& s);
   bool macro(const Statement& s);
   std::vector<std::string> macro_arguments(const Statement& s);

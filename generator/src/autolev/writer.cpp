@@ -47,6 +47,7 @@ class ModelWriter {
   void points();
   void loads();
   void outputs();
+  void constraints();
   void unused_inputs();
 
   std::vector<std::string> variable_order();
@@ -328,6 +329,27 @@ void ModelWriter::outputs() {
   }
 }
 
+// DEPENDENT[i] = f with CONSTRAIN(DEPENDENT[...]): motion constraints, the i-th row's dependent
+// speed the i-th named
+void ModelWriter::constraints() {
+  if (l_.dependent_rows.empty() && l_.dependent_speeds.empty()) return;
+  if (l_.dependent_rows.size() != l_.dependent_speeds.size())
+    l_.error(l_.constrain_at.line ? l_.constrain_at : l_.dependent_rows.front().second,
+             fmt::format("CONSTRAIN names {} dependent speeds for {} DEPENDENT rows", l_.dependent_speeds.size(),
+                         l_.dependent_rows.size()));
+  for (size_t i = 0; i < l_.dependent_rows.size(); ++i) {
+    const auto& [key, at] = l_.dependent_speeds[i];
+    std::string speed;
+    std::string base = key.substr(0, key.find('\''));
+    if (key != base && l_.speed_of.count(base)) speed = l_.speed_of.at(base);  // q' of a coordinate: its speed
+    else if (key == base && l_.scalars.count(key)) speed = l_.scalars.at(key).name;
+    else l_.error(at, fmt::format("CONSTRAIN: '{}' is not a speed of the listing", key));
+    const Scalar& row = l_.scalars.at(l_.dependent_rows[i].first);
+    put(l_.dependent_rows[i].second, fmt::format("\n[[constraint]]\nname = {}\ntype = \"motion\"\nexpr = {}\nspeeds = [{}]\n",
+                                                 quote(row.name), quote(row.name), quote(speed)));
+  }
+}
+
 void ModelWriter::unused_inputs() {
   for (auto& [k, v] : l_.inputs) {
     if (used_inputs_.count(k)) continue;
@@ -359,6 +381,7 @@ WrittenModel ModelWriter::write() {
   points();
   loads();
   outputs();
+  constraints();
   unused_inputs();
   // the header: what the import reported, in the listing's order
   std::string head = fmt::format("# generated from {} by kanegen import-autolev: do not edit\n"

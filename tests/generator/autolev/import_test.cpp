@@ -138,18 +138,28 @@ coordinate = "PHI"
   }
 }
 
-TEST(AutolevImport, NonMinPendulumNeedsConstraintsAndIsRefused) {
+// PyDy's non-minimal pendulum: a particle at (Q1, Q2) held at the distance L from PN by DEPENDENT
+// (its velocity along the rod is zero) with Q1's speed dependent; one degree of freedom. The listing
+// writes V_P_N> = DT(P_P_PN>, N), the derivative of the position of PN from P: minus the
+// particle's velocity, which the import keeps as written (a warning). Its partial velocity is
+// then minus the true one, so gravity G n1 does work as -G n1 would: a pendulum hanging along -n1.
+// With theta = atan(Q2/Q1): theta'' = (G/L) sin(theta), Q2 = L sin(theta).
+TEST(AutolevImport, NonMinPendulumImportsItsConstraintAndMatchesClosedForm) {
   NEED(kPydy + "non_min_pendulum.al");
-  // its DEPENDENT and CONSTRAIN statements make it a one-degree-of-freedom pendulum; without them it
-  // would be a free particle, so the import stops at the first one
-  try {
-    import_autolev(kPydy + "non_min_pendulum.al");
-    FAIL() << "imported";
-  } catch (const AutolevError& e) {
-    EXPECT_EQ(e.where().line, 15);
-    EXPECT_EQ(e.where().column, 1);
-    EXPECT_NE(e.what_only().find("constraints are not supported"), std::string::npos) << e.what();
-  }
+  auto g = imported(kPydy + "non_min_pendulum.al");
+  ASSERT_EQ(g.system.u_names, (std::vector<std::string>{"u_Q2"}));
+  ASSERT_EQ(g.system.u_dependent_names, (std::vector<std::string>{"u_Q1"}));
+  const double L = 1.3, M = 2.0, G = 9.81;
+  std::vector<double> p(g.system.p_names.size());
+  for (size_t i = 0; i < p.size(); ++i) p[i] = g.system.p_names[i] == "L" ? L : g.system.p_names[i] == "M" ? M : G;
+  for (double theta : {0.3, -1.1, 2.0})
+    for (double rate : {0.0, 1.7}) {
+      double q1 = L * std::cos(theta), q2 = L * std::sin(theta), u2 = L * std::cos(theta) * rate;
+      auto e = testing::evaluate(g.system, g.equations, 0, {q1, q2}, {u2}, {0}, {}, p);
+      double q2dd = L * std::cos(theta) * (G / L) * std::sin(theta) - L * std::sin(theta) * rate * rate;
+      EXPECT_NEAR(e.F[0] / e.M[0], q2dd, 1e-10) << theta << " " << rate;
+      EXPECT_NEAR(e.G[0], -q2 * rate, 1e-12);  // Q1' = -L sin(theta) theta', from the constraint
+    }
 }
 
 TEST(AutolevImport, AnErrorCarriesTheWarningsBeforeIt) {

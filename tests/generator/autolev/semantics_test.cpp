@@ -1,5 +1,6 @@
 // Autolev statements read and sent on: EXIT, misspelt commands (errors, with --permissive
-// warnings), constraints refused, --permissive leaving statements out, macro files.
+// warnings), the constraints kanegen has and those it refuses, --permissive leaving statements
+// out, macro files.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -26,13 +27,23 @@ TEST(AutolevSemantics, MisspeltCommandsAreErrors) {
   EXPECT_FALSE(l->has_gravity);
 }
 
-TEST(AutolevSemantics, ConstraintsAreRefusedEvenWhenPermissive) {
+TEST(AutolevSemantics, ConstraintsKanegenHasNotAreRefusedEvenWhenPermissive) {
   for (bool permissive : {false, true}) {
-    expect_error(kPendulum + "dependent[1] = u\n", "s.al:7:1", "constraints are not supported", permissive);
-    expect_error(kPendulum + "constrain(dependent[u])\n", "s.al:7:1", "constraints are not supported", permissive);
-    expect_error(kPendulum + "zee_not = [u]\n", "s.al:7:1", "constraints are not supported", permissive);
+    expect_error(kPendulum + "auxiliary[1] = u\n", "s.al:7:1", "constraints are not supported", permissive);
+    expect_error(kPendulum + "kindiffs(n, u)\n", "s.al:7:1", "constraints are not supported", permissive);
     expect_error(kPendulum + "zero[2] = u - l\n", "s.al:7:1", "equations written by hand", permissive);
+    expect_error(kPendulum + "dependent = u\n", "s.al:7:1", "expected dependent[i] = expression", permissive);
+    expect_error(kPendulum + "constrain(u)\n", "s.al:7:1", "expected CONSTRAIN(DEPENDENT[speeds])", permissive);
   }
+}
+
+TEST(AutolevSemantics, DependentAndConstrainAreRecorded) {
+  auto l = read_listing(kPendulum + "dependent[1] = u\nconstrain(dependent[u])\nzee_not = [u]\n", false);
+  ASSERT_EQ(l->dependent_rows.size(), 1u);
+  EXPECT_EQ(l->dependent_rows[0].first, "dependent_1");
+  ASSERT_EQ(l->dependent_speeds.size(), 1u);
+  EXPECT_EQ(l->dependent_speeds[0].first, "u");
+  ASSERT_EQ(l->notes.size(), 1u);  // ZEE_NOT: no effect
 }
 
 TEST(AutolevSemantics, StatementsThatLeaveTheEquationsAloneNeedPermissive) {

@@ -32,9 +32,9 @@ RollingContact rolling_contact(const Constraint& c, const Mat3& R, const Vec3& w
 
 // M, F in the independent speeds (above); system.u, u_names, udot, u_initial keep the independent
 // speeds only (the dependent ones move to u_dependent), and system.q_initial satisfies the
-// configuration constraints. The elimination's pivots are chosen at the model's initial state:
-// where a chosen pivot vanishes the dependent speeds are not solvable that way (a singular
-// configuration). No constraints: nothing changes. Throws ModelError when the initial state has
+// configuration constraints. The elimination's pivots are chosen at the model's initial state
+// (where that state is singular, at a fixed pseudo-random one): where a chosen pivot vanishes
+// the dependent speeds are not solvable that way (a singular configuration). No constraints: nothing changes. Throws ModelError when the initial state has
 // no solution.
 void reduce_to_independent_speeds(System& system, Equations& equations);
 
