@@ -9,6 +9,7 @@
 #include <array>
 #include <complex>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Eigenvalues>
@@ -31,24 +32,36 @@ inline int index_of(const std::vector<std::string>& names, const std::string& na
   throw std::runtime_error("the bicycle model has no independent '" + name + "'");
 }
 
-// upright straight running at forward speed v: the rear wheel turns at -v / rR (y to the right)
-inline gen::Linearization upright(const gen::System& s, const gen::Equations& eq, double v) {
+// the names a bicycle model gives its roll, steer and rear wheel (whipple.toml's by default), and
+// coordinates that are not zero upright (a pitch measured from the steer axis, say)
+struct Names {
+  std::string roll = "phi", steer = "delta", roll_rate = "u_phi", steer_rate = "u_delta";
+  std::string rear_wheel_rate = "u_thetaR", rear_radius = "rR", gravity = "g";
+  std::vector<std::pair<std::string, double>> upright_q;
+};
+
+// upright straight running at forward speed v: the rear wheel turns at -v / rR (y to the right);
+// p (np): the parameters (empty: the model's defaults)
+inline gen::Linearization upright(const gen::System& s, const gen::Equations& eq, double v, const Names& n = {},
+                                  const std::vector<double>& p = {}) {
   gen::OperatingPoint at;
   at.q.assign(s.q.size(), 0.0);
+  for (const auto& [name, value] : n.upright_q) at.q[index_of(s.q_names, name)] = value;
   at.u.assign(s.u.size(), 0.0);
   at.r.assign(s.r.size(), 0.0);
-  at.p = s.p_defaults;
-  at.u[index_of(s.u_names, "u_thetaR")] = -v / s.p_defaults[index_of(s.p_names, "rR")];
+  at.p = p.empty() ? s.p_defaults : p;
+  at.u[index_of(s.u_names, n.rear_wheel_rate)] = -v / at.p[index_of(s.p_names, n.rear_radius)];
   return gen::linearize(s, eq, at);
 }
 
-inline BenchmarkForm benchmark_form(const gen::System& s, const gen::Equations& eq) {
-  gen::Linearization at0 = upright(s, eq, 0), at1 = upright(s, eq, 1);
+inline BenchmarkForm benchmark_form(const gen::System& s, const gen::Equations& eq, const Names& n = {},
+                                    const std::vector<double>& p = {}) {
+  gen::Linearization at0 = upright(s, eq, 0, n, p), at1 = upright(s, eq, 1, n, p);
   BenchmarkForm f;
-  f.g = s.p_defaults[index_of(s.p_names, "g")];
+  f.g = (p.empty() ? s.p_defaults : p)[index_of(s.p_names, n.gravity)];
   f.linearize_seconds = at0.seconds + at1.seconds;
-  const int u[2] = {index_of(at0.u_names, "u_phi"), index_of(at0.u_names, "u_delta")};
-  const int q[2] = {index_of(at0.q_names, "phi"), index_of(at0.q_names, "delta")};
+  const int u[2] = {index_of(at0.u_names, n.roll_rate), index_of(at0.u_names, n.steer_rate)};
+  const int q[2] = {index_of(at0.q_names, n.roll), index_of(at0.q_names, n.steer)};
   for (int i = 0; i < 2; ++i)
     for (int j = 0; j < 2; ++j) {
       f.M[i][j] = at0.M[u[i]][u[j]];

@@ -38,3 +38,7 @@ set_tests_properties(cli.run_writes_opensim_motions PROPERTIES ENVIRONMENT "KANE
 add_test(NAME cli.import_autolev
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/import_autolev_test.sh $<TARGET_FILE:kanegen> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/import_autolev)
 set_tests_properties(cli.import_autolev PROPERTIES ENVIRONMENT "KANEGEN_CACHE_DIR=${CMAKE_BINARY_DIR}/model-cache")
+
+# kanegen linearize: a closed form, the output written whole, bad operating points named
+add_test(NAME cli.linearize
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/linearize_test.sh $<TARGET_FILE:kanegen> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/linearize)

@@ -1,6 +1,6 @@
 # generator tests: errors, reuse, code emission
 add_executable(kanegen_generator_tests model_errors_test.cpp overlay_test.cpp loads_test.cpp outputs_test.cpp
-  expression_syntax_test.cpp codegen_test.cpp constraints_test.cpp linearize_test.cpp chain_rule_test.cpp
+  expression_syntax_test.cpp codegen_test.cpp constraints_test.cpp linearize_test.cpp chain_rule_test.cpp dual_test.cpp
   autolev/lexer_test.cpp autolev/parser_test.cpp autolev/algebra_test.cpp autolev/listing_test.cpp autolev/evaluate_test.cpp
   autolev/semantics_test.cpp autolev/declarations_test.cpp autolev/commands_test.cpp autolev/assignments_test.cpp
   autolev/resolve_test.cpp autolev/writer_test.cpp autolev/import_test.cpp autolev/listings_test.cpp

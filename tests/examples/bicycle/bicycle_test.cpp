@@ -4,12 +4,17 @@
 // and the eigenvalues of Table 2, printed there with 14 decimals (the eigenvalues as transcribed
 // in Dale Peterson's Whipple bicycle tests, which reproduce them), and the weave and capsize speeds.
 #include <cmath>
+#include <cstdlib>
 #include <complex>
+#include <map>
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "benchmark_form.h"
+#include "kanegen/gen/autolev.h"
 #include "kanegen/gen/constraints.h"
 #include "kanegen/gen/pipeline.h"
 
@@ -151,6 +156,52 @@ TEST(Bicycle, WholeModelLinearisationHasTheFormsEigenvalues) {
   }
   // upright straight running is a steady motion: no acceleration
   for (double a : l.udot) EXPECT_LT(std::fabs(a), 1e-14);
+}
+
+// A second formulation: J. K. Moore's Autolev listing of the Whipple bicycle (Whipple.al, from
+// his dissertation's code; not in the repository, read from KANEGEN_SHARED_DIR/autolev when
+// present; the environment's KANEGEN_SHARED_DIR first): eight coordinates, DEPENDENT rows for both contacts' velocities and the pitch
+// constraint's rate, CONSTRAIN(DEPENDENT[u1, u2, u3, u5, u8]); the frame c pitched onto the steer
+// axis. Imported by kanegen import-autolev and linearised about upright running with the
+// benchmark's values converted to Moore's parameters (d1, d2, d3: offsets along and across the
+// steer axis; l1..l4: mass centres in the c and e frames; inertias rotated by the tilt lambda).
+TEST(Bicycle, MooresAutolevListingImportedAgreesWithThePaper) {
+  const char* shared = std::getenv("KANEGEN_SHARED_DIR");
+  const std::string path = std::string(shared ? shared : KANEGEN_SHARED_DIR) + "/autolev/Whipple.al";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " is absent (Moore's Whipple.al listing)";
+  gen::ModelSpec spec = gen::imported_model_spec(gen::import_autolev(path, gen::AutolevOptions{true}));
+  gen::System s = gen::build_system(spec);
+  gen::Equations eq = gen::kanes_method(s);
+  gen::reduce_to_independent_speeds(s, eq);
+  const double w = 1.02, c = 0.08, lam = M_PI / 10, rR = 0.3, rF = 0.35, sl = std::sin(lam), cl = std::cos(lam);
+  const double xB = 0.3, zB = -0.9, xH = 0.9, zH = -0.7;
+  // a benchmark inertia (xx, zz, xz in the upright axes) in a frame pitched by lambda
+  auto rotated = [&](double xx, double zz, double xz) {
+    return std::array<double, 3>{xx * cl * cl - 2 * xz * sl * cl + zz * sl * sl, xx * sl * sl + 2 * xz * sl * cl + zz * cl * cl,
+                                 (xx - zz) * sl * cl + xz * (cl * cl - sl * sl)};
+  };
+  auto B = rotated(9.2, 2.8, 2.4), H = rotated(0.05892, 0.00708, -0.00756);
+  const std::map<std::string, double> values = {
+      {"rf", rF}, {"rr", rR}, {"d1", (w + c) * cl - rR * sl}, {"d2", w * sl + (rR - rF) * cl}, {"d3", -c * cl + rF * sl},
+      {"l1", xB * cl - (zB + rR) * sl}, {"l2", xB * sl + (zB + rR) * cl}, {"l3", (xH - w) * cl - (zH + rF) * sl},
+      {"l4", (xH - w) * sl + (zH + rF) * cl}, {"g", 9.81}, {"mc", 85}, {"md", 2}, {"me", 4}, {"mf", 3},
+      {"ic11", B[0]}, {"ic22", 11}, {"ic33", B[1]}, {"ic31", B[2]}, {"id11", 0.0603}, {"id22", 0.12},
+      {"ie11", H[0]}, {"ie22", 0.06}, {"ie33", H[1]}, {"ie31", H[2]}, {"if11", 0.1405}, {"if22", 0.28}};
+  std::vector<double> p = s.p_defaults;
+  for (const auto& [name, value] : values) p[index_of(s.p_names, name)] = value;
+  Names n;
+  n.roll = "q4";
+  n.steer = "q7";
+  n.roll_rate = "u4";
+  n.steer_rate = "u7";
+  n.rear_wheel_rate = "u6";
+  n.rear_radius = "rr";
+  n.upright_q = {{"q5", lam}};
+  BenchmarkForm f = benchmark_form(s, eq, n, p);
+  expect_matrix("M", f.M, kM);
+  expect_matrix("C1", f.C1, kC1);
+  expect_matrix("K0", f.K0, kK0);
+  expect_matrix("K2", f.K2, kK2);
 }
 
 }  // namespace
