@@ -1,5 +1,5 @@
 // Constrained models by integration (generated, compiled and run): a four-bar linkage conserves
-// its energy and stays on its loop; a foot held on the ground at its heel and toe by constraints
+// its energy and stays on its loop, and a drift off it decays at the stabilisation rate; a foot held on the ground at its heel and toe by constraints
 // moves as the same foot on stiff contact springs, the closer the stiffer the springs.
 #include <gtest/gtest.h>
 
@@ -42,6 +42,39 @@ TEST(Constrained, FourBarConservesEnergyAndStaysOnItsLoop) {
   std::printf("four-bar over 3 s: relative energy drift %.2e, loop residual at most %.2e m\n", drift, residual);
   EXPECT_LE(drift, 3e-8);
   EXPECT_LE(residual, 1e-9);
+}
+
+// drift: started off its loop (q2 moved by 1 mrad), the four-bar's loop residual decays as
+// exp(-k t) with the constraints' stabilisation k (10 /s by default); without it (k = 0) it stays
+std::vector<double> residual_from_off_the_loop(const std::string& text, const std::string& name) {
+  testing::JitModel j = testing::jit_model(text, name);
+  const Model& m = *j.model;
+  Data d(m);
+  const int rx = m.output_index("residual_x"), ry = m.output_index("residual_y");
+  auto p = m.default_parameters();
+  std::vector<double> q0 = m.initial_q(), out;
+  q0[1] += 1e-3;
+  integrate(m, q0, m.initial_u(), p, 0, 0.5, 0.25, tight(), [&](double t, const double* q, const double* u) {
+    EXPECT_TRUE(compute_outputs(m, d, t, q, u, nullptr, p.data()));
+    out.push_back(std::hypot(d.y[rx], d.y[ry]));
+    return true;
+  });
+  return out;
+}
+
+TEST(Constrained, FourBarDriftDecaysAtTheStabilisationRate) {
+  std::vector<double> r = residual_from_off_the_loop(gen::testing::kFourBar, "four_bar");
+  ASSERT_EQ(r.size(), 3u);
+  std::printf("four-bar off its loop: residual %.3e, %.3e, %.3e m at 0, 0.25, 0.5 s\n", r[0], r[1], r[2]);
+  EXPECT_NEAR(r[1] / r[0], std::exp(-2.5), 1e-6);
+  EXPECT_NEAR(r[2] / r[0], std::exp(-5.0), 1e-6);
+  std::string unstabilised = gen::testing::kFourBar;
+  for (const char* c : {"name = \"closure_x\"\n", "name = \"closure_y\"\n"}) {
+    size_t at = unstabilised.find(c);
+    unstabilised.insert(at + std::string(c).size(), "stabilisation = 0\n");
+  }
+  std::vector<double> kept = residual_from_off_the_loop(unstabilised, "four_bar_unstabilised");
+  EXPECT_NEAR(kept[2] / kept[0], 1, 1e-6);
 }
 
 // a foot (planar: xf, yf, af; its origin the ankle) and a shank on an ankle pin with a torsional
