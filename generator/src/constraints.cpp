@@ -51,17 +51,17 @@ std::vector<numeric> working_numbers(const std::vector<double>& x) {
 }
 
 // Gaussian elimination on B u_d = rhs with intermediates for every step; the row pivots are the
-// largest entries at the numeric values `at` (the same steps in numbers alongside)
+// largest entries of Bn, B's values at one state (the same steps in numbers alongside)
 std::vector<ex> eliminate(IntermediateTable& table, std::vector<std::vector<ex>> B, std::vector<ex> rhs,
-                          NumMatrix Bn, const std::string& where) {
+                          NumMatrix Bn) {
   const size_t m = B.size();
   for (size_t col = 0; col < m; ++col) {
     size_t piv = col;
     for (size_t r = col + 1; r < m; ++r)
       if (GiNaC::abs(Bn[r][col]) > GiNaC::abs(Bn[piv][col])) piv = r;
     if (GiNaC::abs(Bn[piv][col]) < numeric(1, 1000000000))
-      throw std::runtime_error(fmt::format("{}: the velocity constraints do not determine the dependent speeds at the "
-                                           "initial state (their rows are dependent there)", where));
+      throw std::runtime_error("the velocity constraints do not determine the dependent speeds at the initial state "
+                               "(their rows are dependent there)");
     std::swap(B[piv], B[col]);
     std::swap(rhs[piv], rhs[col]);
     std::swap(Bn[piv], Bn[col]);
@@ -127,38 +127,46 @@ class Reduction {
     std::vector<ex> rhs(m);
     for (size_t r = 0; r < m; ++r) rhs[r] = table_.define(-at_zero(eq_.velocity_constraints[r]));
     NumMatrix Bn = pivot_values(B);
-    std::vector<ex> x = eliminate(table_, B, rhs, Bn, s_.source);
+    std::vector<ex> x = eliminate(table_, B, rhs, Bn);
     for (size_t c = 0; c < m; ++c) table_.add(s_.u[dep_[c]], x[c]);
   }
 
   // B's values at the initial state; where it cannot be evaluated there (a coordinate at a
-  // singular value) or a column is zero, at a fixed pseudo-random state instead
+  // singular value) or a dependent speed's column is zero, at a fixed pseudo-random state
   NumMatrix pivot_values(const std::vector<std::vector<ex>>& B) {
     auto values = [&](const Leaves& at) {
       DualEvaluator f(eq_, at, {});
       NumMatrix n(B.size(), std::vector<numeric>(B.size()));
       for (size_t r = 0; r < B.size(); ++r)
         for (size_t c = 0; c < B.size(); ++c) n[r][c] = f(B[r][c]).v;
+      return n;
+    };
+    auto zero_column = [&](const NumMatrix& n) -> int {
       for (size_t c = 0; c < B.size(); ++c) {
         bool nonzero = false;
         for (size_t r = 0; r < B.size(); ++r) nonzero = nonzero || !n[r][c].is_zero();
-        if (!nonzero) throw std::runtime_error("a zero column");
+        if (!nonzero) return static_cast<int>(c);
       }
-      return n;
+      return -1;
     };
     try {
-      return values(leaves_at(s_, working_numbers(s_.q_initial), 0, working_numbers(s_.p_defaults)));
-    } catch (const std::exception&) {
-      std::mt19937 rng(11);
-      std::uniform_real_distribution<double> d(0.2, 1.3);
-      std::vector<double> q(s_.q.size()), p = s_.p_defaults;
-      for (auto& x : q) x = d(rng);
-      for (auto& x : p)
-        if (x == 0) x = d(rng);
-      Leaves at = leaves_at(s_, working_numbers(q), 0, working_numbers(p));
-      for (const auto& u : s_.u) at[u] = working_number(d(rng));
-      return values(at);
+      NumMatrix n = values(leaves_at(s_, working_numbers(s_.q_initial), 0, working_numbers(s_.p_defaults)));
+      if (zero_column(n) < 0) return n;
+    } catch (const std::runtime_error&) {
     }
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> d(0.2, 1.3);
+    std::vector<double> q(s_.q.size()), p = s_.p_defaults;
+    for (auto& x : q) x = d(rng);
+    for (auto& x : p)
+      if (x == 0) x = d(rng);
+    Leaves at = leaves_at(s_, working_numbers(q), 0, working_numbers(p));
+    for (const auto& u : s_.u) at[u] = working_number(d(rng));
+    NumMatrix n = values(at);
+    if (int c = zero_column(n); c >= 0)
+      throw std::runtime_error(fmt::format("the dependent speed '{}' is in none of the velocity constraints",
+                                           s_.u_names[dep_[c]]));
+    return n;
   }
 
   // A = du_d/du_i and a_d, the velocity part of u_d' (q' = G, u_i' = 0)

@@ -189,6 +189,48 @@ speeds = ["u_psi"]
 radius = "r"
 )"));
   EXPECT_NE(key.find("'radius' does not apply to a motion constraint"), std::string::npos) << key;
+  // rows that do not determine their speeds, at the constraint
+  std::string none = error_of(R"(
+[[coordinate]]
+name = "x1"
+[[coordinate]]
+name = "x2"
+[[body]]
+name = "A"
+mass = "1"
+[[body]]
+name = "B"
+mass = "1"
+[[joint]]
+name = "a"
+type = "slider"
+parent = "N"
+child = "A"
+axis = "x"
+coordinate = "x1"
+[[joint]]
+name = "b"
+type = "slider"
+parent = "N"
+child = "B"
+axis = "y"
+coordinate = "x2"
+[[constraint]]
+name = "stop"
+type = "motion"
+expr = "u_x1"
+speeds = ["u_x2"]
+)");
+  EXPECT_NE(none.find("bad.toml:"), std::string::npos) << none;
+  EXPECT_NE(none.find("the dependent speed 'u_x2' is in none of the velocity constraints"), std::string::npos) << none;
+  std::string same = error_of(with_constraint(testing::kFourBar, R"(
+[[constraint]]
+name = "crank"
+type = "motion"
+expr = "u1 - 2*u1"
+speeds = ["u1"]
+)"));
+  EXPECT_NE(same.find("leave no independent speed"), std::string::npos) << same;
 }
 
 }  // namespace
