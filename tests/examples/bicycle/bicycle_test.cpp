@@ -57,8 +57,8 @@ void expect_matrix(const char* name, const Mat2& ours, const Mat2& paper) {
     for (int j = 0; j < 2; ++j) {
       double d = digits(ours[i][j], paper[i][j]);
       std::printf("%-2s[%d][%d]  ours % .16e  paper % .14f  digits %.1f\n", name, i, j, ours[i][j], paper[i][j], d);
-      // the paper's 14 decimals: agreement to the last printed decimal, and to 12 significant digits
-      EXPECT_LE(std::fabs(ours[i][j] - paper[i][j]), 0.6e-14 * std::max(1.0, std::fabs(paper[i][j])) + 0.5e-14)
+      // the paper's 14 decimals: within half a unit of the last (and the doubles' own rounding)
+      EXPECT_LE(std::fabs(ours[i][j] - paper[i][j]), 0.5e-14 + 4e-16 * std::fabs(paper[i][j]))
           << name << "[" << i << "][" << j << "]";
       EXPECT_GE(d, 12) << name << "[" << i << "][" << j << "]";
     }
@@ -105,7 +105,10 @@ const std::vector<Row>& table2() {
   return rows;
 }
 
-// the computed eigenvalue nearest to each published one
+// the computed eigenvalue nearest to each published one, to 12 significant digits: the table's
+// 14 decimals are not all significant (the paper's own matrices, rounded to 14 decimals as
+// printed, give eigenvalues that differ from the table in the 13th digit, -18.15788466125177 for
+// -18.15788466125262 at 7 m/s)
 TEST(Bicycle, EigenvaluesAgreeWithTable2) {
   const BenchmarkForm& f = derived().form;
   for (const Row& row : table2()) {
