@@ -42,6 +42,7 @@ void add_simulate_command(CLI::App& app) {
     const Model& m = *rm.model;
     State s(m);
     for (const auto& a : o->sets) set_by_name(m, s, a);
+    solve_dependent_coordinates(rm.generated, s);
     std::vector<std::pair<int, signal::LinearSeries>> series;
     for (const auto& a : o->inputs) {
       series.push_back(input_series(m, a));

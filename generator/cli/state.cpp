@@ -6,6 +6,8 @@
 
 #include <fmt/format.h>
 
+#include "kanegen/gen/constraints.h"
+
 namespace kanegen::cli {
 
 std::pair<std::string, double> name_and_number(const std::string& option, const std::string& arg, const std::string& kind,
@@ -51,6 +53,15 @@ std::pair<int, signal::LinearSeries> input_series(const Model& m, const std::str
   }
   const signal::CsvTable table = signal::read_csv_table(file);
   return {i, signal::LinearSeries::from_column(table, column)};
+}
+
+void solve_dependent_coordinates(const gen::GeneratedModel& g, State& s) {
+  if (g.equations.configuration_constraints.empty()) return;
+  std::vector<GiNaC::numeric> q, p;
+  for (double x : s.q) q.push_back(x);
+  for (double x : s.p) p.push_back(x);
+  std::vector<GiNaC::numeric> solved = gen::solve_configuration(g.system, g.equations, q, s.t, p);
+  for (size_t i = 0; i < s.q.size(); ++i) s.q[i] = solved[i].to_double();
 }
 
 }  // namespace kanegen::cli

@@ -5,6 +5,7 @@
 #include <utility>
 #include <vector>
 
+#include "kanegen/gen/pipeline.h"
 #include "kanegen/model.h"
 #include "kanegen/signal/linear_series.h"
 
@@ -19,6 +20,11 @@ struct State {
 
 // "name=value": a parameter, coordinate, speed or input of the model; throws with what is wrong
 void set_by_name(const Model& m, State& s, const std::string& assignment);
+
+// the dependent coordinates of s.q solved from the model's configuration constraints at s.p (the
+// values set are the first guess); nothing without them. Throws std::runtime_error when there
+// is no solution near the values set.
+void solve_dependent_coordinates(const gen::GeneratedModel& g, State& s);
 
 // "name=number" given to a command-line option (e.g. "--set"); throws "OPTION 'ARG': expected
 // name=value", or "OPTION 'ARG': 'TEXT' is not KIND" for a number that is not one (or is not

@@ -42,3 +42,9 @@ set_tests_properties(cli.import_autolev PROPERTIES ENVIRONMENT "KANEGEN_CACHE_DI
 # kanegen linearize: a closed form, the output written whole, bad operating points named
 add_test(NAME cli.linearize
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/linearize_test.sh $<TARGET_FILE:kanegen> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/linearize)
+set_tests_properties(cli.linearize PROPERTIES ENVIRONMENT "KANEGEN_CACHE_DIR=${CMAKE_BINARY_DIR}/model-cache")
+
+# kanegen simulate solves a constrained model's dependent coordinates at the values set
+add_test(NAME cli.simulate_solves_dependent_coordinates
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/simulate_constrained_test.sh $<TARGET_FILE:kanegen> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/simulate_constrained)
+set_tests_properties(cli.simulate_solves_dependent_coordinates PROPERTIES ENVIRONMENT "KANEGEN_CACHE_DIR=${CMAKE_BINARY_DIR}/model-cache")
