@@ -4,10 +4,10 @@
 
     /usr/bin/python3 bench/sympy_whipple.py [--timeout S] [--no-linearize]
 
-Prints one JSON line {"sympy_derive_s", "sympy_linearize_s", "M"}: derive is building the system
-and kanes_equations() with mass_matrix and forcing (no simplification, as a user would write it);
-linearize is KanesMethod.linearize(A_and_B=True) about upright straight running at 1 m/s with the
-benchmark values substituted, and "M" its roll/steer mass matrix at that point (a cross-check).
+Prints one JSON line {"sympy_derive_s", "sympy_linearize_s"}: derive is building the system and
+kanes_equations() with mass_matrix and forcing (no simplification, as a user would write it);
+linearize is KanesMethod.linearize() about upright straight running at 1 m/s, the benchmark values
+in its operating point (about 40 minutes on a 2-core machine).
 A step that exceeds --timeout S gives null and "timeout": true.
 """
 import argparse
@@ -93,10 +93,9 @@ def linearize(km, p, q, u):
     op[u["xP"]] = 1.0
     op[u["thetaF"]] = -1.0 / VALUES["rF"]
     op.update({p[k]: v for k, v in VALUES.items()})
-    import sympy.physics.mechanics as me
     op.update({s.diff(): 0 for s in u.values()})
-    M, A, B = km.linearize(op_point=op, A_and_B=False, simplify=False)
-    return M.subs(op)
+    # (M, A, B, r): M [dq, du]' = A [dq, du] + B dr in all the coordinates and speeds
+    return km.linearize(op_point=op, A_and_B=False, simplify=False)
 
 
 def main():
