@@ -6,6 +6,10 @@ add_library(kanegen_generator
   src/kane.cpp
   src/derivatives.cpp
   src/derivative_functions.cpp
+  src/chain_rule.cpp
+  src/dual.cpp
+  src/constraints.cpp
+  src/linearize.cpp
   src/codegen.cpp
   src/pipeline.cpp
   src/autolev/lexer.cpp
@@ -19,6 +23,7 @@ add_library(kanegen_generator
   src/autolev/assignments.cpp
   src/autolev/resolve.cpp
   src/autolev/writer.cpp
+  src/autolev/constraints.cpp
   src/autolev/import.cpp
 )
 add_library(kanegen::generator ALIAS kanegen_generator)
@@ -44,6 +49,7 @@ add_executable(kanegen
   cli/cmd_simulate.cpp
   cli/state.cpp
   cli/cmd_eval.cpp
+  cli/cmd_linearize.cpp
   cli/cmd_spectral.cpp
   cli/cmd_import.cpp
   cli/cmd_compare.cpp

@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "chain_rule.h"
 #include "derivative_functions.h"
 
 namespace kanegen::gen {
@@ -14,16 +15,6 @@ namespace {
 using GiNaC::ex;
 
 bool is_trivial(const ex& e) { return GiNaC::is_a<GiNaC::numeric>(e) || GiNaC::is_a<GiNaC::symbol>(e); }
-
-// the symbols an expression reads
-std::vector<ex> symbols_of(const ex& e) {
-  std::vector<ex> out;
-  for (auto it = e.preorder_begin(); it != e.preorder_end(); ++it)
-    if (GiNaC::is_a<GiNaC::symbol>(*it)) out.push_back(*it);
-  std::sort(out.begin(), out.end(), GiNaC::ex_is_less());
-  out.erase(std::unique(out.begin(), out.end(), [](const ex& a, const ex& b) { return a.is_equal(b); }), out.end());
-  return out;
-}
 
 ex diff_by(const ex& e, const ex& sym) { return e.diff(GiNaC::ex_to<GiNaC::symbol>(sym)); }
 
