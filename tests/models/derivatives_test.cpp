@@ -1,5 +1,6 @@
 // The generated first derivatives (forcing_jacobian, kinematics_jacobian, output-group Jacobians)
-// of every model in models/ against central differences of the generated values, at random states.
+// of every model in models/ and of a constrained one (the Whipple bicycle) against central
+// differences of the generated values, at random states.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -111,6 +112,38 @@ TEST_P(Derivatives, OutputGroupsMatchCentralDifferences) {
     EXPECT_LE(relative_difference(dq, fq), kTolerance) << m.name() << " group " << grp.name << " dy/dq";
     EXPECT_LE(relative_difference(du, fu), kTolerance) << m.name() << " group " << grp.name << " dy/du";
   }
+}
+
+// a constrained model (the Whipple bicycle: two rolling contacts, 8 coordinates, 3 independent
+// speeds): the derivatives of its reduced equations, through the dependent speeds' intermediates
+TEST(DerivativesConstrained, WhippleBicycleMatchesCentralDifferences) {
+  const gen::GeneratedModel g = gen::generate_model(std::string(KANEGEN_SOURCE_DIR) + "/examples/bicycle/whipple.toml");
+  const auto lib = cli::compile_and_load(g.code.source, g.system.name);
+  const Model m(lib->abi());
+  Data d(m);
+  std::mt19937 rng(3);
+  const std::vector<double> q0 = random_vector(rng, m.nq(), -0.3, 0.3), u0 = random_vector(rng, m.nu(), -1, 1),
+                            a = random_vector(rng, m.nu(), -1, 1), r = random_vector(rng, m.nr(), -1, 1),
+                            p = m.default_parameters();
+  d.udot = Eigen::Map<const Eigen::VectorXd>(a.data(), m.nu());
+  ASSERT_TRUE(equation_derivatives(m, d, 0, q0.data(), u0.data(), r.data(), p.data()));
+  const Data an = d;
+  auto R = [&](const std::vector<double>& q, const std::vector<double>& u) {
+    m.abi().mass_matrix_forcing(0, q.data(), u.data(), r.data(), p.data(), d.M.data(), d.F.data());
+    return Eigen::VectorXd(d.F - d.M * Eigen::Map<const Eigen::VectorXd>(a.data(), m.nu()));
+  };
+  auto G = [&](const std::vector<double>& q, const std::vector<double>& u) {
+    m.abi().kinematics(0, q.data(), u.data(), p.data(), d.qdot.data());
+    return Eigen::VectorXd(d.qdot);
+  };
+  EXPECT_LE(relative_difference(an.dR_dq, central_differences([&](const std::vector<double>& q) { return R(q, u0); }, q0)),
+            kTolerance);
+  EXPECT_LE(relative_difference(an.dF_du, central_differences([&](const std::vector<double>& u) { return R(q0, u); }, u0)),
+            kTolerance);
+  EXPECT_LE(relative_difference(an.dG_dq, central_differences([&](const std::vector<double>& q) { return G(q, u0); }, q0)),
+            kTolerance);
+  EXPECT_LE(relative_difference(an.dG_du, central_differences([&](const std::vector<double>& u) { return G(q0, u); }, u0)),
+            kTolerance);
 }
 
 TEST(DerivativesLeftOut, NullInTheInterfaceAndNoneComputed) {
