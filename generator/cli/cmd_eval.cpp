@@ -30,22 +30,6 @@ std::string numbers(const double* v, int n) {
   return s + "]";
 }
 
-// fill values of one section ("q", "u", "inputs", "parameters") by name
-void read_section(const nlohmann::json& j, const std::string& file, const char* key,
-                  const std::vector<std::string>& table, std::vector<double>& out, const char* what) {
-  if (!j.contains(key)) return;
-  const auto& sec = j.at(key);
-  if (!sec.is_object()) throw std::runtime_error(fmt::format("{}: \"{}\" must be an object of name: value", file, key));
-  for (auto it = sec.begin(); it != sec.end(); ++it) {
-    auto pos = std::find(table.begin(), table.end(), it.key());
-    if (pos == table.end())
-      throw std::runtime_error(fmt::format("{}: \"{}\": the model has no {} '{}'", file, key, what, it.key()));
-    if (!it.value().is_number())
-      throw std::runtime_error(fmt::format("{}: \"{}\".\"{}\" must be a number", file, key, it.key()));
-    out[pos - table.begin()] = it.value().get<double>();
-  }
-}
-
 }  // namespace
 
 void add_eval_command(CLI::App& app) {
@@ -88,10 +72,10 @@ void add_eval_command(CLI::App& app) {
       if (!j["t"].is_number()) throw std::runtime_error(fmt::format("{}: \"t\" must be a number", o->state));
       s.t = j["t"].get<double>();
     }
-    read_section(j, o->state, "q", m.q_names(), s.q, "coordinate");
-    read_section(j, o->state, "u", m.u_names(), s.u, "speed");
-    read_section(j, o->state, "inputs", m.input_names(), s.r, "input");
-    read_section(j, o->state, "parameters", m.parameter_names(), s.p, "parameter");
+    read_json_section(j, o->state, "q", m.q_names(), s.q, "coordinate");
+    read_json_section(j, o->state, "u", m.u_names(), s.u, "speed");
+    read_json_section(j, o->state, "inputs", m.input_names(), s.r, "input");
+    read_json_section(j, o->state, "parameters", m.parameter_names(), s.p, "parameter");
 
     Data d(m);
     bool ok = forward_dynamics(m, d, s.t, s.q.data(), s.u.data(), s.r.data(), s.p.data());

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "state.h"
 #include "kanegen/atomic_file.h"
 #include "kanegen/gen/constraints.h"
 #include "kanegen/gen/linearize.h"
@@ -33,23 +34,6 @@ std::string named(const std::vector<std::string>& n, const std::vector<double>& 
   return s + "}";
 }
 
-// values by name of one section of the operating point file
-void read_section(const nlohmann::json& j, const std::string& file, const char* key,
-                  const std::vector<std::string>& table, std::vector<double>& out, const char* what) {
-  if (!j.contains(key)) return;
-  const auto& sec = j.at(key);
-  if (!sec.is_object()) throw std::runtime_error(fmt::format("{}: \"{}\" must be an object of name: value", file, key));
-  for (auto it = sec.begin(); it != sec.end(); ++it) {
-    auto pos = std::find(table.begin(), table.end(), it.key());
-    if (pos == table.end())
-      throw std::runtime_error(fmt::format("{}: \"{}\": the model has no {} '{}' (an independent one)", file, key, what,
-                                           it.key()));
-    if (!it.value().is_number())
-      throw std::runtime_error(fmt::format("{}: \"{}\".\"{}\" must be a number", file, key, it.key()));
-    out[pos - table.begin()] = it.value().get<double>();
-  }
-}
-
 gen::OperatingPoint read_operating_point(const std::string& file, const gen::System& s) {
   std::ifstream f(file);
   if (!f) throw std::runtime_error(fmt::format("{}: cannot open the operating point", file));
@@ -73,10 +57,10 @@ gen::OperatingPoint read_operating_point(const std::string& file, const gen::Sys
     if (!j["t"].is_number()) throw std::runtime_error(fmt::format("{}: \"t\" must be a number", file));
     at.t = j["t"].get<double>();
   }
-  read_section(j, file, "q", s.q_names, at.q, "coordinate");
-  read_section(j, file, "u", s.u_names, at.u, "speed");
-  read_section(j, file, "inputs", s.r_names, at.r, "input");
-  read_section(j, file, "parameters", s.p_names, at.p, "parameter");
+  read_json_section(j, file, "q", s.q_names, at.q, "coordinate", " (an independent one)");
+  read_json_section(j, file, "u", s.u_names, at.u, "speed", " (an independent one)");
+  read_json_section(j, file, "inputs", s.r_names, at.r, "input", " (an independent one)");
+  read_json_section(j, file, "parameters", s.p_names, at.p, "parameter", " (an independent one)");
   return at;
 }
 

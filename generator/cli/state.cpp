@@ -1,5 +1,6 @@
 #include "state.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <stdexcept>
@@ -62,6 +63,22 @@ void solve_dependent_coordinates(const gen::GeneratedModel& g, State& s) {
   for (double x : s.p) p.push_back(x);
   std::vector<GiNaC::numeric> solved = gen::solve_configuration(g.system, g.equations, q, s.t, p);
   for (size_t i = 0; i < s.q.size(); ++i) s.q[i] = solved[i].to_double();
+}
+
+void read_json_section(const nlohmann::json& j, const std::string& file, const char* key,
+                       const std::vector<std::string>& table, std::vector<double>& out, const char* what,
+                       const std::string& note) {
+  if (!j.contains(key)) return;
+  const auto& sec = j.at(key);
+  if (!sec.is_object()) throw std::runtime_error(fmt::format("{}: \"{}\" must be an object of name: value", file, key));
+  for (auto it = sec.begin(); it != sec.end(); ++it) {
+    auto pos = std::find(table.begin(), table.end(), it.key());
+    if (pos == table.end())
+      throw std::runtime_error(fmt::format("{}: \"{}\": the model has no {} '{}'{}", file, key, what, it.key(), note));
+    if (!it.value().is_number())
+      throw std::runtime_error(fmt::format("{}: \"{}\".\"{}\" must be a number", file, key, it.key()));
+    out[pos - table.begin()] = it.value().get<double>();
+  }
 }
 
 }  // namespace kanegen::cli

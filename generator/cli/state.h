@@ -5,6 +5,8 @@
 #include <utility>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "kanegen/gen/pipeline.h"
 #include "kanegen/model.h"
 #include "kanegen/signal/linear_series.h"
@@ -36,5 +38,13 @@ std::pair<std::string, double> name_and_number(const std::string& option, const 
 // (default: the one named like the input) linear between rows; its index and series. Throws with
 // what is wrong, the file's own errors as "file:line: what".
 std::pair<int, signal::LinearSeries> input_series(const Model& m, const std::string& arg);
+
+// the numbers of one section of a JSON state file (`{"q": {"q1": 0.1}, "u": {...}, ...}`) into
+// out by name: table the names out is indexed by, what their kind ("coordinate", ...), note
+// appended to the message for a name not in table. Nothing without the section; throws
+// "FILE: ..." for a section that is not an object, an unknown name or a value that is no number
+void read_json_section(const nlohmann::json& j, const std::string& file, const char* key,
+                       const std::vector<std::string>& table, std::vector<double>& out, const char* what,
+                       const std::string& note = "");
 
 }  // namespace kanegen::cli
