@@ -393,22 +393,10 @@ class Resolver {
     else if (jac == "difference_quotient") i.jacobian = IntegratorSpec::Jacobian::difference_quotient;
     else if (jac != "automatic")
       t.error("jacobian", "jacobian: \"automatic\", \"analytic\" or \"difference_quotient\"");
-    if (i.jacobian == IntegratorSpec::Jacobian::analytic && !analytic_jacobian_available())
-      t.error("jacobian", fmt::format("jacobian = \"analytic\": {}", analytic_jacobian_missing()));
-  }
-
-  // what jacobian = "analytic" needs: the model's derivatives, and the contact outputs' in a group
-  bool analytic_jacobian_available() const { return analytic_jacobian_missing().empty(); }
-  std::string analytic_jacobian_missing() const {
-    if (!m_.abi().forcing_jacobian || !m_.abi().kinematics_jacobian)
-      return fmt::format("model '{}' has no generated derivatives", m_.name());
-    if (s_.contacts.empty()) return "";
-    if (s_.ground.output_group < 0)
-      return "the contact elements' outputs are in no [[output_group]] of the model";
-    if (!m_.output_group(s_.ground.output_group).jacobian)
-      return fmt::format("output group '{}' reads u' or an input, so it has no derivatives",
-                         m_.output_group(s_.ground.output_group).name);
-    return "";
+    if (i.jacobian == IntegratorSpec::Jacobian::analytic) {
+      const std::string missing = analytic_jacobian_missing(m_, s_);
+      if (!missing.empty()) t.error("jacobian", fmt::format("jacobian = \"analytic\": {}", missing));
+    }
   }
 
   void events(const Table& t) {
@@ -624,6 +612,17 @@ class Resolver {
 };
 
 }  // namespace
+
+std::string analytic_jacobian_missing(const Model& m, const Simulation& s) {
+  if (!m.abi().forcing_jacobian || !m.abi().kinematics_jacobian)
+    return fmt::format("model '{}' has no generated derivatives", m.name());
+  if (s.contacts.empty()) return "";
+  if (s.ground.output_group < 0) return "the contact elements' outputs are in no [[output_group]] of the model";
+  if (!m.output_group(s.ground.output_group).jacobian)
+    return fmt::format("output group '{}' reads u' or an input, so it has no derivatives",
+                       m.output_group(s.ground.output_group).name);
+  return "";
+}
 
 Simulation resolve_simulation(const ScenarioFile& file, const Model& model) {
   Simulation s;

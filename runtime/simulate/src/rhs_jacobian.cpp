@@ -12,9 +12,7 @@
 namespace kanegen::simulate {
 
 void SimulationRhs::allocate_jacobian() {
-  const kanegen_model_abi& abi = model_.abi();
-  const bool group_ok = sim_.contacts.empty() || (group_ && group_->jacobian);
-  has_jacobian_ = abi.forcing_jacobian && abi.kinematics_jacobian && group_ok;
+  has_jacobian_ = analytic_jacobian_missing(model_, sim_).empty();
   if (!has_jacobian_) return;
   const int nr = model_.nr(), nj = static_cast<int>(sim_.joints.size()), ng = group_ ? group_->n : 0;
   dr_dq_.setZero(nr, nq_);

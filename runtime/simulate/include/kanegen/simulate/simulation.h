@@ -184,6 +184,11 @@ struct Simulation {
 // resolve `file` against `model` (which outlives the result); throws ScenarioError "file:line:col: what"
 Simulation resolve_simulation(const ScenarioFile& file, const Model& model);
 
+// why the analytic Jacobian (SimulationRhs::jacobian) is not available for `sim` on `model`: the
+// model has no generated derivatives, or the contact elements' outputs are in no output group
+// that has them; empty when it is
+std::string analytic_jacobian_missing(const Model& model, const Simulation& sim);
+
 // the model file the scenario names (model.file; absolute, or relative to the working directory):
 // a model file (.toml; a variant is a model file that includes its base) or an Autolev listing (.al)
 struct ScenarioModel {
