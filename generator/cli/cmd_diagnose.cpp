@@ -12,6 +12,7 @@ void add_diagnose_command(CLI::App& app) {
   struct Opts {
     std::string file, out;
     bool quiet = false, mpi = false;
+    double mpi_silence_s = 60;
   };
   auto o = std::make_shared<Opts>();
   CLI::App* cmd = app.add_subcommand("diagnose", "what physics a model lacks: mechanisms added, refitted, held-out checked (docs/diagnosis.md)");
@@ -20,6 +21,7 @@ void add_diagnose_command(CLI::App& app) {
   cmd->add_flag("--quiet", o->quiet, "no progress lines");
 #ifdef KANEGEN_WITH_MPI
   cmd->add_flag("--mpi", o->mpi, "every fit's islands on MPI ranks: mpirun -n N kanegen diagnose ... --mpi (rank 0 writes)");
+  cmd->add_option("--mpi-silence", o->mpi_silence_s, kMpiSilenceHelp)->capture_default_str();
 #endif
   cmd->callback([o]() {
 #ifdef KANEGEN_WITH_MPI
@@ -27,7 +29,7 @@ void add_diagnose_command(CLI::App& app) {
     // from its file when they are first sent one of its islands
     if (o->mpi)
       return run_on_mpi_ranks(
-          [o](fit::IslandRunner& runner) { run_diagnosis(load_diagnosis(o->file), o->out, o->quiet, runner); },
+          o->mpi_silence_s, [o](fit::IslandRunner& runner) { run_diagnosis(load_diagnosis(o->file), o->out, o->quiet, runner); },
           [](std::vector<LoadedMatch>&) { resolve_problems_from_match_files(); });
 #endif
     auto runner = fit::thread_runner();

@@ -30,6 +30,7 @@ void add_match_command(CLI::App& app) {
   cmd->add_flag("--quiet", o->quiet, "no progress lines");
 #ifdef KANEGEN_WITH_MPI
   cmd->add_flag("--mpi", o->mpi, "islands on MPI ranks: mpirun -n N kanegen match ... --mpi (rank 0 writes)");
+  cmd->add_option("--mpi-silence", o->mpi_silence_s, kMpiSilenceHelp)->capture_default_str();
 #endif
   cmd->add_option("--set", o->sets, "name=value: a number of the scenario")->take_all();
   cmd->add_option("--match-set", o->match_sets,
@@ -39,7 +40,7 @@ void add_match_command(CLI::App& app) {
 #ifdef KANEGEN_WITH_MPI
     // the workers build the match's problem as rank 0 does, with the same sets
     if (o->mpi)
-      return run_on_mpi_ranks([o](fit::IslandRunner& runner) { optimise_and_write(*o, runner); },
+      return run_on_mpi_ranks(o->mpi_silence_s, [o](fit::IslandRunner& runner) { optimise_and_write(*o, runner); },
                               [o](std::vector<LoadedMatch>& keep) {
                                 keep.push_back(load_match_and_model(o->match, o->sets, o->match_sets));
                                 const fit::Problem p = keep.back().objective->problem();

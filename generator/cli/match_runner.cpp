@@ -39,9 +39,11 @@ std::string largest_components(const fit::Objective& o, const std::vector<double
 }  // namespace
 
 #ifdef KANEGEN_WITH_MPI
-void run_on_mpi_ranks(const std::function<void(fit::IslandRunner&)>& rank0,
+void run_on_mpi_ranks(double silence_s, const std::function<void(fit::IslandRunner&)>& rank0,
                       const std::function<void(std::vector<LoadedMatch>& keep)>& worker_setup) {
-  MPI_Init(nullptr, nullptr);
+  // a worker's main thread sends its heartbeats while another thread evolves
+  int provided = 0;
+  MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   try {
@@ -50,7 +52,7 @@ void run_on_mpi_ranks(const std::function<void(fit::IslandRunner&)>& rank0,
       worker_setup(keep);
       fit::mpi_worker_loop();
     } else {
-      auto runner = fit::mpi_runner();
+      auto runner = fit::mpi_runner(silence_s);
       rank0(*runner);
       fit::mpi_stop_workers();
     }

@@ -29,6 +29,7 @@ struct MatchOptions {
   long budget = 0;                 // > 0: replaces the file's
   long seed = -1, islands = 0;     // >= 0, > 0: replace the file's
   bool resume = false, quiet = false, mpi = false;
+  double mpi_silence_s = 60;       // a worker rank silent this long is taken for dead
   bool silent = false;             // not even the closing line
   std::vector<std::string> sets, match_sets;
 };
@@ -46,11 +47,16 @@ nlohmann::ordered_json residuals_json(const fit::Objective& objective, const std
 void resolve_problems_from_match_files();
 
 #ifdef KANEGEN_WITH_MPI
+// the help of --mpi-silence (match, diagnose)
+inline constexpr const char* kMpiSilenceHelp =
+    "seconds a worker rank may be silent before it is taken for dead and its island evolved elsewhere "
+    "(run under mpirun --enable-recovery, or a dying process ends the job)";
+
 // under mpirun: rank 0 runs `rank0` with a runner that evolves the islands on the other ranks;
 // these first run `worker_setup` (to register or resolve the problems they will be sent; what it
-// loads is kept in `keep` for their life), then evolve what rank 0 sends until it is done. An error
-// on any rank ends the job (the others would wait for it forever).
-void run_on_mpi_ranks(const std::function<void(fit::IslandRunner&)>& rank0,
+// loads is kept in `keep` for their life), then evolve what rank 0 sends until it is done. A worker
+// silent for `silence_s` is taken for dead (fit::mpi_runner). An error on any rank ends the job.
+void run_on_mpi_ranks(double silence_s, const std::function<void(fit::IslandRunner&)>& rank0,
                       const std::function<void(std::vector<LoadedMatch>& keep)>& worker_setup);
 #endif
 

@@ -2,10 +2,14 @@
 #include "kanegen/fit/mpi_runner.h"
 
 #include <algorithm>
+#include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <future>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <mpi.h>
@@ -15,7 +19,10 @@
 namespace kanegen::fit {
 namespace {
 
-enum Tag : int { kTask = 1, kResult = 2, kFailed = 3, kStop = 4 };
+enum Tag : int { kTask = 1, kResult = 2, kFailed = 3, kStop = 4, kAlive = 5 };
+
+using Clock = std::chrono::steady_clock;
+constexpr auto kHeartbeat = std::chrono::seconds(1);
 
 int world_size() {
   int n = 1;
@@ -27,9 +34,8 @@ void send_text(const std::string& s, int to, int tag) {
   MPI_Send(s.data(), static_cast<int>(s.size()), MPI_CHAR, to, tag, MPI_COMM_WORLD);
 }
 
-// a message of unknown length: probe, then receive it
-std::string receive_text(int from, int tag, MPI_Status& st) {
-  MPI_Probe(from, tag, MPI_COMM_WORLD, &st);
+// the message st names (probed), received
+std::string receive_probed(const MPI_Status& st) {
   int n = 0;
   MPI_Get_count(&st, MPI_CHAR, &n);
   std::string s(static_cast<std::size_t>(n), '\0');
@@ -37,76 +43,180 @@ std::string receive_text(int from, int tag, MPI_Status& st) {
   return s;
 }
 
+// a message of unknown length: probe, then receive it
+std::string receive_text(int from, int tag, MPI_Status& st) {
+  MPI_Probe(from, tag, MPI_COMM_WORLD, &st);
+  return receive_probed(st);
+}
+
 // a task: "<index> <generations>\n" then the island
 std::string task_text(std::size_t index, unsigned generations, const std::string& island) {
   return std::to_string(index) + " " + std::to_string(generations) + "\n" + island;
 }
 
-// rank 0 keeps at most one island on each worker (a send to a busy worker could wait on that
-// worker's own send of its result), the next waiting island to whichever worker answers; an island
-// a worker failed goes to another worker, and when every worker has failed it the run stops
+// One round's islands over the workers. Rank 0 keeps at most one island on each worker (a send to
+// a busy worker could wait on that worker's own send of its result) and gives the next waiting
+// island to whichever worker answers. An island a worker failed goes to another worker; when every
+// worker has failed it the run stops. A busy worker silent for longer than the limit (it sends a
+// heartbeat every second while it evolves) is taken for dead: its island goes back to the waiting
+// ones and it is sent nothing more. With no worker left, rank 0 evolves the rest in threads.
+class Round {
+ public:
+  Round(const std::vector<std::string>& islands, unsigned generations, std::vector<char>& dead, double silence_s)
+      : islands_(islands), generations_(generations), dead_(dead), silence_(silence_s),
+        out_(islands.size()), failed_by_(islands.size()), task_of_(dead.size(), -1), heard_(dead.size()) {
+    for (std::size_t i = 0; i < islands.size(); ++i) waiting_.push_back(i);
+    had_workers_ = live_workers() > 0;
+  }
+
+  std::vector<std::string> run() {
+    give_idle();
+    while (done_ < islands_.size()) {
+      if (live_workers() == 0) return evolve_rest_here();
+      int flag = 0;
+      MPI_Status st;
+      MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &st);
+      if (flag) {
+        take(st.MPI_SOURCE, st.MPI_TAG, receive_probed(st));
+      } else {
+        declare_silent_workers_dead();
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      }
+      give_idle();
+    }
+    return out_;
+  }
+
+ private:
+  int live_workers() const {
+    int n = 0;
+    for (std::size_t w = 1; w < dead_.size(); ++w) n += !dead_[w];
+    return n;
+  }
+
+  bool failed_on_every_live_worker(std::size_t index) const {
+    const auto& f = failed_by_[index];
+    for (std::size_t w = 1; w < dead_.size(); ++w)
+      if (!dead_[w] && std::find(f.begin(), f.end(), static_cast<int>(w)) == f.end()) return false;
+    return true;
+  }
+
+  // the first waiting island worker w has not failed, sent to w
+  void give(int w) {
+    for (auto it = waiting_.begin(); it != waiting_.end(); ++it) {
+      const auto& f = failed_by_[*it];
+      if (std::find(f.begin(), f.end(), w) != f.end()) continue;
+      send_text(task_text(*it, generations_, islands_[*it]), w, kTask);
+      task_of_[w] = static_cast<long>(*it);
+      heard_[w] = Clock::now();
+      waiting_.erase(it);
+      return;
+    }
+  }
+
+  void give_idle() {
+    for (std::size_t w = 1; w < dead_.size(); ++w)
+      if (!dead_[w] && task_of_[w] < 0) give(static_cast<int>(w));
+  }
+
+  void take(int w, int tag, const std::string& msg) {
+    if (dead_[w]) return;  // late news from a worker given up: its island is done elsewhere
+    heard_[w] = Clock::now();
+    if (tag == kAlive) return;
+    const std::size_t nl = msg.find('\n');
+    const std::size_t index = std::stoul(msg.substr(0, nl));
+    task_of_[w] = -1;
+    if (tag == kFailed) {
+      std::fprintf(stderr, "kanegen match: rank %d failed island %zu (%s)\n", w, index, msg.substr(nl + 1).c_str());
+      failed_by_[index].push_back(w);
+      if (failed_on_every_live_worker(index))
+        throw std::runtime_error("island " + std::to_string(index) + " failed on every worker: " + msg.substr(nl + 1));
+      waiting_.push_back(index);
+    } else {
+      out_[index] = msg.substr(nl + 1);
+      ++done_;
+    }
+  }
+
+  void declare_silent_workers_dead() {
+    const auto now = Clock::now();
+    for (std::size_t w = 1; w < dead_.size(); ++w) {
+      if (dead_[w] || task_of_[w] < 0) continue;
+      const double silent = std::chrono::duration<double>(now - heard_[w]).count();
+      if (silent <= silence_) continue;
+      std::fprintf(stderr, "kanegen match: rank %zu silent for %.0f s, taken for dead; island %ld goes to another rank\n",
+                   w, silent, task_of_[w]);
+      dead_[w] = 1;
+      waiting_.push_back(static_cast<std::size_t>(task_of_[w]));
+      task_of_[w] = -1;
+    }
+  }
+
+  std::vector<std::string> evolve_rest_here() {
+    if (had_workers_)
+      std::fprintf(stderr, "kanegen match: no worker rank left; rank 0 evolves the islands from now on\n");
+    std::vector<std::string> rest;
+    for (std::size_t i : waiting_) rest.push_back(islands_[i]);
+    const std::vector<std::string> evolved = thread_runner()->evolve(rest, generations_);
+    for (std::size_t k = 0; k < waiting_.size(); ++k) out_[waiting_[k]] = evolved[k];
+    return out_;
+  }
+
+  const std::vector<std::string>& islands_;
+  const unsigned generations_;
+  std::vector<char>& dead_;
+  const double silence_;
+  std::vector<std::string> out_;
+  std::vector<std::vector<int>> failed_by_;
+  std::vector<std::size_t> waiting_;  // in order
+  std::vector<long> task_of_;         // the island each worker has, -1: idle
+  std::vector<Clock::time_point> heard_;
+  std::size_t done_ = 0;
+  bool had_workers_ = false;  // at the round's start
+};
+
 class MpiRunner : public IslandRunner {
  public:
+  explicit MpiRunner(double silence_s) : silence_(silence_s), dead_(static_cast<std::size_t>(world_size()), 0) {}
+
   std::vector<std::string> evolve(const std::vector<std::string>& islands, unsigned generations) override {
-    const int size = world_size();
-    if (size < 2) return thread_runner()->evolve(islands, generations);
-    const int workers = size - 1;
-    std::vector<std::string> out(islands.size());
-    std::vector<std::vector<int>> failed_by(islands.size());
-    std::vector<std::size_t> waiting;  // in order
-    for (std::size_t i = 0; i < islands.size(); ++i) waiting.push_back(i);
-    std::vector<char> busy(size, 0);
-    std::size_t done = 0;
-    // the first waiting island worker w has not failed, sent to w
-    auto give = [&](int w) {
-      for (auto it = waiting.begin(); it != waiting.end(); ++it) {
-        const auto& f = failed_by[*it];
-        if (std::find(f.begin(), f.end(), w) != f.end()) continue;
-        send_text(task_text(*it, generations, islands[*it]), w, kTask);
-        busy[w] = 1;
-        waiting.erase(it);
-        return;
-      }
-    };
-    for (int w = 1; w <= workers; ++w) give(w);
-    while (done < islands.size()) {
-      MPI_Status st;
-      const std::string msg = receive_text(MPI_ANY_SOURCE, MPI_ANY_TAG, st);
-      const std::size_t nl = msg.find('\n');
-      const std::size_t index = std::stoul(msg.substr(0, nl));
-      busy[st.MPI_SOURCE] = 0;
-      if (st.MPI_TAG == kFailed) {
-        std::fprintf(stderr, "kanegen match: rank %d failed island %zu (%s)\n", st.MPI_SOURCE, index,
-                     msg.substr(nl + 1).c_str());
-        failed_by[index].push_back(st.MPI_SOURCE);
-        if (static_cast<int>(failed_by[index].size()) >= workers)
-          throw std::runtime_error("island " + std::to_string(index) + " failed on every worker: " + msg.substr(nl + 1));
-        waiting.push_back(index);
-      } else {
-        out[index] = msg.substr(nl + 1);
-        ++done;
-      }
-      for (int w = 1; w <= workers; ++w)
-        if (!busy[w]) give(w);
-    }
-    return out;
+    if (dead_.size() < 2) return thread_runner()->evolve(islands, generations);
+    return Round(islands, generations, dead_, silence_).run();
   }
+
+ private:
+  double silence_;
+  std::vector<char> dead_;  // by rank; rank 0 is never a worker
 };
+
+// fault injection for tests: KANEGEN_MPI_FAIL_ONCE=<rank> fails that rank's first task,
+// KANEGEN_MPI_DIE_ONCE=<rank> kills the rank's process (SIGKILL) when its first task arrives
+bool injected_for(const char* variable, int rank) {
+  const char* v = std::getenv(variable);
+  return v && std::atoi(v) == rank;
+}
+
+// the island evolved in a thread while this one tells rank 0, every second, that it is alive
+std::string evolve_with_heartbeat(const std::string& island, unsigned generations) {
+  auto evolved = std::async(std::launch::async, [&] { return evolve_island(island, generations); });
+  while (evolved.wait_for(kHeartbeat) != std::future_status::ready) send_text("", 0, kAlive);
+  return evolved.get();
+}
 
 }  // namespace
 
-std::unique_ptr<IslandRunner> mpi_runner() { return std::make_unique<MpiRunner>(); }
+std::unique_ptr<IslandRunner> mpi_runner(double silence_s) { return std::make_unique<MpiRunner>(silence_s); }
 
 void mpi_worker_loop() {
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  // fault injection for tests: KANEGEN_MPI_FAIL_ONCE=<rank> fails that rank's first task
-  const char* fail = std::getenv("KANEGEN_MPI_FAIL_ONCE");
-  bool fail_next = fail && std::atoi(fail) == rank;
+  bool fail_next = injected_for("KANEGEN_MPI_FAIL_ONCE", rank);
+  const bool die = injected_for("KANEGEN_MPI_DIE_ONCE", rank);
   for (;;) {
     MPI_Status st;
     const std::string msg = receive_text(0, MPI_ANY_TAG, st);
     if (st.MPI_TAG == kStop) return;
+    if (die) std::raise(SIGKILL);
     const std::size_t nl = msg.find('\n');
     const std::string head = msg.substr(0, nl);
     const std::size_t index = std::stoul(head);
@@ -116,7 +226,7 @@ void mpi_worker_loop() {
         fail_next = false;
         throw std::runtime_error("injected failure (KANEGEN_MPI_FAIL_ONCE)");
       }
-      send_text(std::to_string(index) + "\n" + evolve_island(msg.substr(nl + 1), generations), 0, kResult);
+      send_text(std::to_string(index) + "\n" + evolve_with_heartbeat(msg.substr(nl + 1), generations), 0, kResult);
     } catch (const std::exception& e) {
       send_text(std::to_string(index) + "\n" + e.what(), 0, kFailed);
     }
@@ -124,6 +234,9 @@ void mpi_worker_loop() {
 }
 
 void mpi_stop_workers() {
+  // every rank, the ones taken for dead too (one that was only slow waits for this); a send to a
+  // dead one returns an error, not ending the job
+  MPI_Comm_set_errhandler(MPI_COMM_WORLD, MPI_ERRORS_RETURN);
   for (int r = 1; r < world_size(); ++r) send_text("", r, kStop);
 }
 

@@ -2,8 +2,11 @@
 // sends each island (its algorithm and population, serialised) to a worker rank, island i to rank
 // 1 + i mod (size - 1), and places the evolved islands back by index, so that the result is the
 // threads' result whatever the ranks' timing. A worker whose evolution fails reports it; its island
-// is given to the next worker. (A worker process that dies ends the whole job under OpenMPI 4.1,
-// which has no fault-tolerant MPI; the checkpoint lets --resume continue it.)
+// is given to the next worker. A worker sends a heartbeat every second while it evolves; one silent
+// for longer than `silence_s` is reported and taken for dead, and its island is evolved elsewhere
+// (by rank 0 itself when no worker is left). OpenMPI 4.1 has no fault-tolerant MPI: without
+// `mpirun --enable-recovery` a process that dies ends the whole job (the checkpoint lets --resume
+// continue it).
 #pragma once
 
 #include <memory>
@@ -13,7 +16,7 @@
 namespace kanegen::fit {
 
 // MPI must be initialised. Rank 0 only; with one rank the islands evolve in threads.
-std::unique_ptr<IslandRunner> mpi_runner();
+std::unique_ptr<IslandRunner> mpi_runner(double silence_s = 60);
 
 // the loop of ranks > 0: evolve what rank 0 sends until it says stop. The problem of the islands
 // must be registered (register_problem) under the name rank 0 uses.
