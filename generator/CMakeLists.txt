@@ -58,6 +58,9 @@ add_executable(kanegen
   cli/cmd_residuals.cpp
   cli/cmd_diagnose.cpp
   cli/diagnosis.cpp
+  cli/diagnosis_file.cpp
+  cli/diagnosis_steps.cpp
+  cli/diagnosis_text.cpp
   cli/match_runner.cpp
   cli/cmd_synthesize.cpp
   cli/cmd_recording.cpp

@@ -26,9 +26,9 @@ struct Mechanism {
 };
 
 // the acceptance rule, fixed before anything is fitted: a candidate passes when its fit improves
-// on the base by more than the base's seed-to-seed spread plus per_parameter x its new numbers,
-// and its held-out trials (trial-specific numbers refitted, physical ones frozen) improve by more
-// than the spread
+// on the round's control by more than the seed-to-seed spread (the largest of the base's, the
+// control's and its own) plus per_parameter x its new numbers, and its held-out trials
+// (trial-specific numbers refitted, physical ones frozen) improve by more than the spread
 struct AcceptanceRule {
   double per_parameter = 0.05;  // score (%) each new number must earn
   double min_spread = 0.01;     // the spread used when the seeds agree more closely (score %)
@@ -40,6 +40,7 @@ struct DiagnosisSpec {
   std::vector<std::string> mechanism_dirs;  // folders of mechanism folders
   std::vector<std::string> trial_specific;  // patterns of the varied numbers refitted on held-out trials
   std::vector<unsigned> seeds{1, 2};        // of the base fit; their spread enters the rule
+  std::size_t candidate_seeds = 2;          // the first this many seeds fit each candidate and control (default: all)
   long fit_budget = 600, held_out_budget = 300;
   unsigned max_rounds = 3;
   std::vector<std::string> phases;          // of the where-analysis (kanegen residuals --phase)

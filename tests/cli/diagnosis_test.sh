@@ -22,7 +22,13 @@ for case in ("compliant_knee", "null"):
     assert sorted(found) == sorted(truth), f"{case}: found {found}, truth {truth}"
     for r in d["rounds"]:
         assert r["control"]["fit"] > 0, r   # every round refits its base without a mechanism
+        k = d["rule"]["candidate_seeds"]
+        assert len(r["control"]["seeds"]) == k and r["control"]["fit"] == min(r["control"]["seeds"]), r["control"]
         for c in r["candidates"]:
+            assert len(c["seeds"]) == k and c["fit"] == min(c["seeds"]), c   # the best of its own seeds
+            spreads = [d["base"]["spread"], max(r["control"]["seeds"]) - min(r["control"]["seeds"]), max(c["seeds"]) - min(c["seeds"])]
+            assert abs(c["spread"] - max(spreads)) < 1e-12, (c, spreads)
+            assert abs(c["fit_needed"] - (c["spread"] + d["rule"]["per_parameter"] * c["new_numbers"])) < 1e-12, c
             assert abs(c["fit_improvement"] - (r["control"]["fit"] - c["fit"])) < 1e-12, c
             assert c["passed"] == (c["fit_improvement"] > c["fit_needed"] and c["held_out_improvement"] > c["held_out_needed"]), c
     if truth:
@@ -58,6 +64,9 @@ printf 'format = "kanegen.mechanism/1"\ndescription = "d"\nsignature = "s"\nadds
 printf 'format = "kanegen.diagnosis/1"\nmatch = "m.toml"\nmechanisms = ["lib"]\ntrial_specific = ["initial.*"]\n' > "$work/bad3.toml"
 if "$kanegen" diagnose "$work/bad3.toml" -o "$work/bad" 2> "$work/bad3.log"; then echo "a mechanism without its parts was accepted"; exit 1; fi
 grep -q "half/mechanism.toml: mechanism 'half' has no model.toml" "$work/bad3.log" || { cat "$work/bad3.log"; exit 1; }
+printf 'format = "kanegen.diagnosis/1"\nmatch = "m.toml"\nmechanisms = ["."]\ntrial_specific = ["initial.*"]\ncandidate_seeds = 3\n' > "$work/bad4.toml"
+if "$kanegen" diagnose "$work/bad4.toml" -o "$work/bad" 2> "$work/bad4.log"; then echo "candidate_seeds over the seeds was accepted"; exit 1; fi
+grep -q "bad4.toml:5:1: diagnosis: candidate_seeds must be a whole number from 1 to the 2 seeds" "$work/bad4.log" || { cat "$work/bad4.log"; exit 1; }
 # the lab files of the null case's first trial against the recording written directly
 "$kanegen" synthesize "$src/examples/diagnosis/truth/null.toml" "$src/examples/diagnosis/synthesis.toml" \
   -o "$work/direct" --set initial.com_velocity.y=-2.43 > /dev/null
