@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 
 #include <fmt/format.h>
 
@@ -35,6 +36,10 @@ class Diagnosis {
                   {"per_parameter", d.rule.per_parameter}, {"min_spread", d.rule.min_spread},
                   {"seeds", d.seeds}, {"candidate_seeds", d.candidate_seeds},
                   {"fit_budget", d.fit_budget}, {"held_out_budget", d.held_out_budget}};
+    if (d.screening_budget > 0)
+      j_["screening"] = {{"what", "each candidate fitted with only its new numbers varied, from the base's fit; "
+                                  "the leaders by that fit assessed in full"},
+                         {"budget", d.screening_budget}, {"leaders", d.screening_leaders}};
   }
 
   void run() {
@@ -132,12 +137,59 @@ class Diagnosis {
                                {"held_out_mean", a.held_out_mean()}, {"fit_improvement", fit_gain(a)}, {"fit_needed", need_fit},
                                {"held_out_improvement", held_gain(a)}, {"held_out_needed", need_held}, {"passed", ok},
                                {"files", dir}});
+    if (screening_.count(mech.name)) r["candidates"].back()["screening"] = screening_[mech.name];
     return ok;
+  }
+
+  // the mechanisms not accepted and not in the base (those recorded as skipped in `r`)
+  std::vector<const Mechanism*> eligible(const ModelFacts& base_model, Json& r) const {
+    std::vector<const Mechanism*> out;
+    for (const Mechanism& mech : library_) {
+      if (std::count(state_.accepted.begin(), state_.accepted.end(), mech.name)) continue;
+      const bool has = mech.adds_coordinates.empty()
+                           ? base_has_scenario(mech, state_.assessed.fitted.match)
+                           : std::any_of(mech.adds_coordinates.begin(), mech.adds_coordinates.end(),
+                                         [&](const std::string& c) { return base_model.coordinates.count(c) > 0; });
+      if (has)
+        r["skipped"].push_back({{"mechanism", mech.name}, {"reason", "the base has it"}});
+      else
+        out.push_back(&mech);
+    }
+    return out;
+  }
+
+  // with screening, each mechanism fitted with only its new numbers varied, from the base's fit;
+  // the leaders by that fit returned (best first), the others recorded in `r` as screened out
+  std::vector<const Mechanism*> screened(std::vector<const Mechanism*> mechs, unsigned round, const std::string& base_name,
+                                         Json& r) {
+    if (d_.screening_budget <= 0) return mechs;
+    std::map<const Mechanism*, double> gain;
+    for (const Mechanism* mech : mechs) {
+      const std::string dir = fmt::format("{}/round_{}/{}", out_, round, mech->name);
+      const std::string match = write_screening(write_candidate(state_, base_name, *mech, dir), state_.assessed.fitted.match,
+                                                dir + "/screening");
+      const Fit f = fit(runner_, match, dir + "/screening/fit", d_.screening_budget, d_.seeds.front(), quiet_,
+                        state_.assessed.fitted.out + "/best.toml");
+      simulations_ += f.simulations;
+      gain[mech] = state_.assessed.fitted.score - f.score;
+      screening_[mech->name] = {{"fit", f.score}, {"improvement", gain[mech]}, {"files", dir + "/screening"}};
+      say(fmt::format("round {}, {} screened: fit {:.4f} % ({:+.4f} on the base's fit)", round, mech->name, f.score, -gain[mech]));
+    }
+    std::stable_sort(mechs.begin(), mechs.end(), [&](const Mechanism* a, const Mechanism* b) { return gain[a] > gain[b]; });
+    r["screened_out"] = Json::array();
+    for (std::size_t k = d_.screening_leaders; k < mechs.size(); ++k) {
+      Json out = {{"mechanism", mechs[k]->name}};
+      out.update(screening_[mechs[k]->name]);
+      r["screened_out"].push_back(out);
+    }
+    if (mechs.size() > d_.screening_leaders) mechs.resize(d_.screening_leaders);
+    return mechs;
   }
 
   // a round over the mechanisms not yet in the base; false when none passes
   bool round(unsigned round) {
     const ModelFacts base_model = model_of(state_.assessed.fitted.match);
+    screening_.clear();
     const std::string cdir = fmt::format("{}/round_{}/control", out_, round);
     control_ = refit(write_control(state_, cdir), cdir);
     say(fmt::format("round {}, control: fit {:.4f} % (seed range {:.4f}), held out {:.4f} %", round, control_.fitted.score,
@@ -147,18 +199,9 @@ class Diagnosis {
                            {"held_out", held_out_json(control_)},
                            {"held_out_mean", control_.held_out_mean()}, {"files", cdir}}}};
     std::vector<std::pair<Assessed, const Mechanism*>> passed;
-    for (const Mechanism& mech : library_) {
-      if (std::count(state_.accepted.begin(), state_.accepted.end(), mech.name)) continue;
-      const bool has = mech.adds_coordinates.empty()
-                           ? base_has_scenario(mech, state_.assessed.fitted.match)
-                           : std::any_of(mech.adds_coordinates.begin(), mech.adds_coordinates.end(),
-                                         [&](const std::string& c) { return base_model.coordinates.count(c) > 0; });
-      if (has) {
-        r["skipped"].push_back({{"mechanism", mech.name}, {"reason", "the base has it"}});
-        continue;
-      }
+    for (const Mechanism* mech : screened(eligible(base_model, r), round, base_model.name, r)) {
       Assessed a;
-      if (candidate(mech, round, base_model.name, r, a)) passed.emplace_back(a, &mech);
+      if (candidate(*mech, round, base_model.name, r, a)) passed.emplace_back(a, mech);
     }
     if (passed.empty()) {
       r["accepted"] = nullptr;
@@ -193,6 +236,7 @@ class Diagnosis {
   double spread_ = 0;
   State state_;
   Assessed control_;  // the round's control
+  std::map<std::string, Json> screening_;  // the round's screening fits, by mechanism
   long simulations_ = 0;  // of every fit and refit, read back ones included
   Json j_;
 };

@@ -42,6 +42,10 @@ struct DiagnosisSpec {
   std::vector<unsigned> seeds{1, 2};        // of the base fit; their spread enters the rule
   std::size_t candidate_seeds = 2;          // the first this many seeds fit each candidate and control (default: all)
   long fit_budget = 600, held_out_budget = 300;
+  // screening: each candidate first fitted with only its new numbers varied (this many simulations,
+  // 0: no screening); the best `screening_leaders` by that fit are assessed in full
+  long screening_budget = 0;
+  std::size_t screening_leaders = 2;
   unsigned max_rounds = 3;
   std::vector<std::string> phases;          // of the where-analysis (kanegen residuals --phase)
   AcceptanceRule rule;

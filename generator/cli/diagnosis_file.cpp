@@ -22,7 +22,7 @@ DiagnosisSpec load_diagnosis(const std::string& path) {
   const simulate::ScenarioFile file = simulate::ScenarioFile::load(path, kDiagnosisFormat);
   const Table t(file.root(), "diagnosis");
   t.only({"description", "match", "mechanisms", "trial_specific", "seeds", "candidate_seeds", "budget", "max_rounds", "phases",
-          "acceptance"});
+          "acceptance", "screening"});
   d.match = beside(t.need("match"), t.string("match"));
   for (const std::string& m : t.strings("mechanisms")) d.mechanism_dirs.push_back(beside(t.need("mechanisms"), m));
   d.trial_specific = t.strings("trial_specific");
@@ -47,6 +47,15 @@ DiagnosisSpec load_diagnosis(const std::string& path) {
     d.fit_budget = static_cast<long>(b.number_or("fit", static_cast<double>(d.fit_budget)));
     d.held_out_budget = static_cast<long>(b.number_or("held_out", static_cast<double>(d.held_out_budget)));
     if (d.fit_budget < 1 || d.held_out_budget < 1) b.error("fit", "budgets must be >= 1 simulation");
+  }
+  if (t.has("screening")) {
+    const Table sc = t.table("screening");
+    sc.only({"budget", "leaders"});
+    d.screening_budget = static_cast<long>(sc.number("budget"));
+    const double leaders = sc.number_or("leaders", static_cast<double>(d.screening_leaders));
+    if (d.screening_budget < 0) sc.error("budget", "the screening budget must be >= 0 simulations (0: no screening)");
+    if (leaders < 1 || leaders != std::floor(leaders)) sc.error("leaders", "leaders must be a whole number >= 1");
+    d.screening_leaders = static_cast<std::size_t>(leaders);
   }
   d.max_rounds = static_cast<unsigned>(t.number_or("max_rounds", d.max_rounds));
   if (t.has("phases")) d.phases = t.strings("phases");

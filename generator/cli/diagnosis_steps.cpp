@@ -189,6 +189,16 @@ std::string write_candidate(const State& s, const std::string& base_name, const 
   return dir + "/match.toml";
 }
 
+std::string write_screening(const std::string& candidate_match, const std::string& base_match, const std::string& dir) {
+  fs::create_directories(dir);
+  write_step_file(dir + "/match.toml",
+                  fmt::format("# kanegen diagnose: the candidate screened: only its new numbers varied, from the base's fit\n"
+                              "format = \"kanegen.match/1\"\ninclude = {}\n\n[remove]\nparameter = {}\n",
+                              quoted_list({fs::absolute(candidate_match).string()}),
+                              quoted_list(parameter_entries(fit::load_match(base_match)))));
+  return dir + "/match.toml";
+}
+
 std::string write_control(const State& s, const std::string& dir) {
   fs::create_directories(dir);
   write_step_file(dir + "/match.toml",

@@ -63,6 +63,10 @@ struct State {
 // returns its match file
 std::string write_candidate(const State& s, const std::string& base_name, const Mechanism& mech, const std::string& dir);
 
+// a candidate's screening match in dir: its match with only the mechanism's new numbers varied
+// (the base's varied numbers removed: they stay at the base's fit); returns its match file
+std::string write_screening(const std::string& candidate_match, const std::string& base_match, const std::string& dir);
+
 // the control of a round: the base refitted as its candidates are (from its own fit, the same
 // budget and first population) with no mechanism, so that a candidate's gain is the mechanism's,
 // not the extra simulations'; returns its match file

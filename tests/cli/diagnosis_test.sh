@@ -22,6 +22,10 @@ for case in ("compliant_knee", "null"):
     assert sorted(found) == sorted(truth), f"{case}: found {found}, truth {truth}"
     for r in d["rounds"]:
         assert r["control"]["fit"] > 0, r   # every round refits its base without a mechanism
+        if "screening" in d:   # the leaders of the screening fits assessed in full, the others screened out
+            assert len(r["candidates"]) <= d["screening"]["leaders"], r
+            lead = [c["screening"]["improvement"] for c in r["candidates"]]
+            assert all(o["improvement"] <= min(lead) for o in r["screened_out"]), r
         k = d["rule"]["candidate_seeds"]
         assert len(r["control"]["seeds"]) == k and r["control"]["fit"] == min(r["control"]["seeds"]), r["control"]
         for c in r["candidates"]:
