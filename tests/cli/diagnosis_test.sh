@@ -71,6 +71,9 @@ grep -q "half/mechanism.toml: mechanism 'half' has no model.toml" "$work/bad3.lo
 printf 'format = "kanegen.diagnosis/1"\nmatch = "m.toml"\nmechanisms = ["."]\ntrial_specific = ["initial.*"]\ncandidate_seeds = 3\n' > "$work/bad4.toml"
 if "$kanegen" diagnose "$work/bad4.toml" -o "$work/bad" 2> "$work/bad4.log"; then echo "candidate_seeds over the seeds was accepted"; exit 1; fi
 grep -q "bad4.toml:5:1: diagnosis: candidate_seeds must be a whole number from 1 to the 2 seeds" "$work/bad4.log" || { cat "$work/bad4.log"; exit 1; }
+printf 'format = "kanegen.diagnosis/1"\nmatch = "m.toml"\nmechanisms = ["."]\ntrial_specific = ["initial.*"]\n\n[screening]\nbudget = 10\nleaders = 0\n' > "$work/bad5.toml"
+if "$kanegen" diagnose "$work/bad5.toml" -o "$work/bad" 2> "$work/bad5.log"; then echo "screening leaders = 0 was accepted"; exit 1; fi
+grep -q "bad5.toml:8:1: diagnosis.screening: leaders must be a whole number >= 1" "$work/bad5.log" || { cat "$work/bad5.log"; exit 1; }
 # the lab files of the null case's first trial against the recording written directly
 "$kanegen" synthesize "$src/examples/diagnosis/truth/null.toml" "$src/examples/diagnosis/synthesis.toml" \
   -o "$work/direct" --set initial.com_velocity.y=-2.43 > /dev/null
