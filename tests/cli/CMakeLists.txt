@@ -48,3 +48,8 @@ set_tests_properties(cli.linearize PROPERTIES ENVIRONMENT "KANEGEN_CACHE_DIR=${C
 add_test(NAME cli.simulate_solves_dependent_coordinates
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/simulate_constrained_test.sh $<TARGET_FILE:kanegen> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/simulate_constrained)
 set_tests_properties(cli.simulate_solves_dependent_coordinates PROPERTIES ENVIRONMENT "KANEGEN_CACHE_DIR=${CMAKE_BINARY_DIR}/model-cache")
+
+# the drop-jump library's series elastic component: its overlay is the series-elastic formulation
+add_test(NAME cli.mechanism_series_elastic
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mechanism_sec_test.sh $<TARGET_FILE:kanegen> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/mechanism_sec)
+set_tests_properties(cli.mechanism_series_elastic PROPERTIES ENVIRONMENT "KANEGEN_CACHE_DIR=${CMAKE_BINARY_DIR}/model-cache")
