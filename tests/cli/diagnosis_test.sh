@@ -57,23 +57,23 @@ base=$work/suite/compliant_knee/base/seed_1
 "$kanegen" residuals "$work/suite/compliant_knee/match.toml" --match-set "scenario=$base/best.toml" \
   --phase impact=0:0.05 --phase rest=0.05:end -o "$work/where.json"
 python3 -c "import json; t = json.load(open('$work/where.json'))['trials']['trial_0']; assert t['cells'] and t['channels'], t"
-printf 'format = "kanegen.diagnosis/1"\nmatch = "m.toml"\nmechanisms = ["."]\ntrial_specific = ["initial.*"]\nseeds = [1]\n' > "$work/bad.toml"
-if "$kanegen" diagnose "$work/bad.toml" -o "$work/bad" 2> "$work/bad.log"; then echo "a bad diagnosis file was accepted"; exit 1; fi
-grep -q "bad.toml:5:9: diagnosis: give at least two seeds" "$work/bad.log" || { cat "$work/bad.log"; exit 1; }
-printf 'format = "kanegen.diagnosis/1"\nmatch = "m.toml"\nmechanisms = ["."]\ntrial_specific = ["initial.*"]\nbudgets = 3\n' > "$work/bad2.toml"
-if "$kanegen" diagnose "$work/bad2.toml" -o "$work/bad" 2> "$work/bad2.log"; then echo "an unknown key was accepted"; exit 1; fi
-grep -q "bad2.toml:5:1: diagnosis: unknown key 'budgets'" "$work/bad2.log" || { cat "$work/bad2.log"; exit 1; }
+# a bad diagnosis file NAME (its lines after the common head) is refused with MESSAGE
+head='format = "kanegen.diagnosis/1"\nmatch = "m.toml"\ntrial_specific = ["initial.*"]\n'
+expect_refused() {
+  local name=$1 lines=$2 message=$3
+  printf "$head$lines" > "$work/$name.toml"
+  if "$kanegen" diagnose "$work/$name.toml" -o "$work/bad" 2> "$work/$name.log"; then echo "$name.toml was accepted"; exit 1; fi
+  grep -qF "$message" "$work/$name.log" || { echo "$name.toml: expected '$message'"; cat "$work/$name.log"; exit 1; }
+}
+expect_refused bad 'mechanisms = ["."]\nseeds = [1]\n' "bad.toml:5:9: diagnosis: give at least two seeds"
+expect_refused bad2 'mechanisms = ["."]\nbudgets = 3\n' "bad2.toml:5:1: diagnosis: unknown key 'budgets'"
 mkdir -p "$work/lib/half"
 printf 'format = "kanegen.mechanism/1"\ndescription = "d"\nsignature = "s"\nadds_coordinates = ["x"]\n' > "$work/lib/half/mechanism.toml"
-printf 'format = "kanegen.diagnosis/1"\nmatch = "m.toml"\nmechanisms = ["lib"]\ntrial_specific = ["initial.*"]\n' > "$work/bad3.toml"
-if "$kanegen" diagnose "$work/bad3.toml" -o "$work/bad" 2> "$work/bad3.log"; then echo "a mechanism without its parts was accepted"; exit 1; fi
-grep -q "half/mechanism.toml: mechanism 'half' has no model.toml" "$work/bad3.log" || { cat "$work/bad3.log"; exit 1; }
-printf 'format = "kanegen.diagnosis/1"\nmatch = "m.toml"\nmechanisms = ["."]\ntrial_specific = ["initial.*"]\ncandidate_seeds = 3\n' > "$work/bad4.toml"
-if "$kanegen" diagnose "$work/bad4.toml" -o "$work/bad" 2> "$work/bad4.log"; then echo "candidate_seeds over the seeds was accepted"; exit 1; fi
-grep -q "bad4.toml:5:1: diagnosis: candidate_seeds must be a whole number from 1 to the 2 seeds" "$work/bad4.log" || { cat "$work/bad4.log"; exit 1; }
-printf 'format = "kanegen.diagnosis/1"\nmatch = "m.toml"\nmechanisms = ["."]\ntrial_specific = ["initial.*"]\n\n[screening]\nbudget = 10\nleaders = 0\n' > "$work/bad5.toml"
-if "$kanegen" diagnose "$work/bad5.toml" -o "$work/bad" 2> "$work/bad5.log"; then echo "screening leaders = 0 was accepted"; exit 1; fi
-grep -q "bad5.toml:8:1: diagnosis.screening: leaders must be a whole number >= 1" "$work/bad5.log" || { cat "$work/bad5.log"; exit 1; }
+expect_refused bad3 'mechanisms = ["lib"]\n' "half/mechanism.toml: mechanism 'half' has no model.toml"
+expect_refused bad4 'mechanisms = ["."]\ncandidate_seeds = 3\n' \
+  "bad4.toml:5:1: diagnosis: candidate_seeds must be a whole number from 1 to the 2 seeds"
+expect_refused bad5 'mechanisms = ["."]\n\n[screening]\nbudget = 10\nleaders = 0\n' \
+  "bad5.toml:8:1: diagnosis.screening: leaders must be a whole number >= 1"
 # the lab files of the null case's first trial against the recording written directly
 "$kanegen" synthesize "$src/examples/diagnosis/truth/null.toml" "$src/examples/diagnosis/synthesis.toml" \
   -o "$work/direct" --set initial.com_velocity.y=-2.43 > /dev/null
