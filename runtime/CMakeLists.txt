@@ -5,10 +5,15 @@ kanegen_runtime_library(runtime
   src/integrate.cpp
   src/cvode_session.cpp
   src/event_loop.cpp
+  src/serial_vector_ops.cpp
   src/loader.cpp
   src/csv.cpp
   src/atomic_file.cpp
 )
+# SUNDIALS' arithmetic exactly: no a*x + b*y contracted into one fused multiply-add
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set_source_files_properties(src/serial_vector_ops.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+endif()
 target_link_libraries(kanegen_runtime PUBLIC Eigen3::Eigen fmt::fmt
   SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense
   PRIVATE ${CMAKE_DL_LIBS})

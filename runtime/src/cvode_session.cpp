@@ -1,5 +1,7 @@
 #include "kanegen/cvode_session.h"
 
+#include "serial_vector_ops.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -216,6 +218,7 @@ CvodeSession::CvodeSession(int n) : n_(n) {
   cvode_check(SUNContext_Create(nullptr, &sun_), "SUNContext_Create");
   y_ = N_VNew_Serial(n, sun_);
   if (!y_) throw std::runtime_error("CVODE: cannot allocate the state vector");
+  detail::use_compiled_serial_ops(y_);
   N_VConst(0.0, y_);
 }
 
