@@ -4,14 +4,21 @@
 // ramps >= 70 ms, levels 0..1), starting from the scenario's (Appendix 5). Everything else is the
 // scenario's. This separates "the model cannot jump" from "the Appendix 5 activations, fitted with
 // the thesis' own touchdown state, do not transfer to the estimated one" (docs/simulation.md).
+// The objective is the jump height (m) minus W per degree by which each joint leaves its range of
+// motion (thesis Table 7.5, §7.5.4: the scenario's joint ranges, models/drop_jump/data/joints.toml),
+// the largest excursion of each joint over the simulation summed over the joints; W is 0.1 m per
+// degree unless --range-of-motion-penalty gives it (0: jump height alone, the body free to fold).
 //   optimise_jump SCENARIO OUTDIR [--generations N] [--islands N] [--seed S] [--start ACTIVATIONS.toml]
-// SCENARIO: examples/thesis/drop_jump.toml (compliant) or drop_jump_pin.toml. Prints the best jump
-// height after every generation and rewrites OUTDIR/activations_optimised.toml (the checkpoint: the
-// best activations so far, a scenario fragment) each time; at the end OUTDIR/summary.json and
-// OUTDIR/timeseries.csv of the best. Stopped, it resumes from the checkpoint with --start (from its
-// best point: CMA-ES's covariance is not saved).
+//                 [--range-of-motion-penalty W]
+// SCENARIO: examples/thesis/drop_jump.toml (compliant) or drop_jump_pin.toml. Prints the best
+// objective after every generation and rewrites OUTDIR/activations_optimised.toml (the checkpoint: the
+// best activations so far, a scenario fragment) each time; at the end the best's jump height, take-off
+// and each joint's range against Table 7.5, and OUTDIR/summary.json and OUTDIR/timeseries.csv of it.
+// Stopped, it resumes from the checkpoint with --start (from its best point: CMA-ES's covariance is
+// not saved).
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -34,9 +41,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string fmt_double(double v) {
+std::string fmt_double(double v, const char* format = "%.17g") {
   char b[32];
-  std::snprintf(b, sizeof b, "%.17g", v);
+  std::snprintf(b, sizeof b, format, v);
   return b;
 }
 
@@ -48,7 +55,10 @@ struct Inputs {
   Model model;
   simulate::ScenarioFile file;
   std::vector<std::string> names;  // the varied numbers' dotted names (105)
+  double rom_weight;               // m of jump height per degree outside the range of motion
 };
+
+constexpr double kRangeOfMotionWeight = 0.1;  // the default W (m per degree)
 
 // the activations x (105) as a scenario fragment, written to a temporary file and renamed, so that
 // an interrupted run leaves the previous checkpoint whole
@@ -76,30 +86,83 @@ simulate::ScenarioFile with(const Inputs& in, const std::vector<double>& x) {
   return f;
 }
 
-simulate::SimulationResult run(const Inputs& in, const std::vector<double>& x) {
-  const simulate::Simulation sim = simulate::resolve_simulation(with(in, x), in.model);
+// the time-series column of a joint's anatomical angle (rad)
+std::string angle_column(const simulate::JointSpec& j) { return "range_of_motion." + j.name + "_rad"; }
+
+// the scenario with the activations x, resolved, with a column of every joint's anatomical angle
+simulate::Simulation resolve(const Inputs& in, const std::vector<double>& x) {
+  simulate::Simulation sim = simulate::resolve_simulation(with(in, x), in.model);
+  for (std::size_t j = 0; j < sim.joints.size(); ++j)
+    sim.columns.push_back({simulate::ColumnSpec::Source::joint, angle_column(sim.joints[j]), static_cast<int>(j)});
+  return sim;
+}
+
+simulate::SimulationResult run(const simulate::Simulation& sim) {
   return simulate::simulate(sim, simulate::initial_state(sim));
 }
 
-// jump height (m) of a simulation, and a graded penalty where there is none: a simulation that
-// does not leave the ground by t_end scores below every one that jumps (-2 m), graded by its CoM
-// height at the end, so that a population stuck on the ground still has a direction (CMA-ES stops
-// on a flat population)
-double score(const simulate::SimulationResult& r) {
-  if (r.taken_off) return r.jump_height_m;
+// a joint's smallest and largest anatomical angle (rad) over a simulation
+struct AngleRange {
+  double lo = HUGE_VAL, hi = -HUGE_VAL;
+};
+AngleRange angle_range(const simulate::SimulationResult& r, const simulate::JointSpec& j) {
+  const auto c = std::find(r.columns.begin(), r.columns.end(), angle_column(j)) - r.columns.begin();
+  AngleRange a;
+  for (const auto& row : r.rows) {
+    a.lo = std::min(a.lo, row[c]);
+    a.hi = std::max(a.hi, row[c]);
+  }
+  return a;
+}
+
+// the degrees by which a joint leaves its range of motion (0 inside it)
+double excursion_deg(const AngleRange& a, const simulate::JointSpec& j) {
+  return std::max({0.0, j.range_lo - a.lo, a.hi - j.range_hi}) * 180 / M_PI;
+}
+
+// §7.5.4's range-of-motion measure: every joint's largest excursion (deg), summed
+double range_of_motion_excursion_deg(const simulate::Simulation& sim, const simulate::SimulationResult& r) {
+  double sum = 0;
+  for (const auto& j : sim.joints) sum += excursion_deg(angle_range(r, j), j);
+  return sum;
+}
+
+// jump height (m) of a simulation, or a graded penalty where there is none: a simulation that
+// does not leave the ground moving up (by t_end; a take-off with the CoM falling is the feet drawn
+// up, not a jump) scores below every one that jumps (-2 m), graded by its CoM height at the end,
+// so that a population stuck on the ground still has a direction (CMA-ES stops on a flat population)
+double jump_score(const simulate::SimulationResult& r) {
+  if (r.taken_off && r.takeoff_com_vy > 0) return r.jump_height_m;
   double com = 0;
   for (std::size_t c = 0; c < r.columns.size(); ++c)
     if (r.columns[c] == "com_y_m" && !r.rows.empty()) com = r.rows.back()[c];
   return -2.0 + (com - r.standing_com_height_m);
 }
 
+// the objective (m, maximised): the jump score less the range-of-motion penalty
+double objective(const Inputs& in, const std::vector<double>& x) {
+  const simulate::Simulation sim = resolve(in, x);
+  const simulate::SimulationResult r = run(sim);
+  return jump_score(r) - in.rom_weight * range_of_motion_excursion_deg(sim, r);
+}
+
+// each joint's range over the simulation against its range of motion, one line per joint
+void print_ranges(const simulate::Simulation& sim, const simulate::SimulationResult& r) {
+  for (const auto& j : sim.joints) {
+    const AngleRange a = angle_range(r, j);
+    std::printf("  %-9s %7.1f .. %6.1f deg (range of motion %6.1f .. %6.1f): %.2f deg outside\n", j.name.c_str(),
+                a.lo * 180 / M_PI, a.hi * 180 / M_PI, j.range_lo * 180 / M_PI, j.range_hi * 180 / M_PI,
+                excursion_deg(a, j));
+  }
+}
+
 struct MaxJumpHeight {
   std::shared_ptr<const Inputs> in;
   std::vector<double> fitness(const std::vector<double>& x) const {
     try {
-      return {-score(run(*in, x))};
+      return {-objective(*in, x)};
     } catch (const std::exception&) {
-      return {5.0};  // CVODE failure: worse than no take-off
+      return {1e6};  // CVODE failure: worse than every simulation that runs, however far out of range
     }
   }
   std::pair<std::vector<double>, std::vector<double>> get_bounds() const {
@@ -113,14 +176,17 @@ struct MaxJumpHeight {
     }
     return {l, h};
   }
-  std::string get_name() const { return "kanegen drop jump: maximum jump height over the activations"; }
+  std::string get_name() const {
+    return "kanegen drop jump: maximum jump height within the range of motion over the activations";
+  }
 };
 
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::fprintf(stderr, "usage: %s SCENARIO OUTDIR [--generations N] [--islands N] [--seed S] [--start FILE]\n",
+    std::fprintf(stderr, "usage: %s SCENARIO OUTDIR [--generations N] [--islands N] [--seed S] [--start FILE]"
+                 " [--range-of-motion-penalty W]\n",
                  argv[0]);
     return 2;
   }
@@ -128,12 +194,14 @@ int main(int argc, char** argv) {
     const fs::path out = argv[2];
     std::string start;
     unsigned generations = 40, islands = 2, seed = 1;
+    double rom_weight = kRangeOfMotionWeight;
     for (int i = 3; i + 1 < argc; i += 2) {
       const std::string a = argv[i], v = argv[i + 1];
       if (a == "--generations") generations = static_cast<unsigned>(std::stoul(v));
       else if (a == "--islands") islands = static_cast<unsigned>(std::stoul(v));
       else if (a == "--seed") seed = static_cast<unsigned>(std::stoul(v));
       else if (a == "--start") start = v;
+      else if (a == "--range-of-motion-penalty") rom_weight = std::stod(v);
       else {
         std::fprintf(stderr, "optimise_jump: unknown option '%s'\n", a.c_str());
         return 2;
@@ -148,7 +216,7 @@ int main(int argc, char** argv) {
     if (!pin && fs::path(model_file).filename() != "compliant.toml")
       throw std::runtime_error("the scenario's model must be models/drop_jump/compliant.toml or pin.toml");
     auto in = std::make_shared<Inputs>(
-        Inputs{Model(pin ? kanegen_model_drop_jump_pin() : kanegen_model_drop_jump_compliant()), file, {}});
+        Inputs{Model(pin ? kanegen_model_drop_jump_pin() : kanegen_model_drop_jump_compliant()), file, {}, rom_weight});
     const simulate::Simulation sim0 = simulate::resolve_simulation(file, in->model);
     std::vector<double> x0;
     for (const auto& g : sim0.actuators.generators.generators)
@@ -169,15 +237,15 @@ int main(int argc, char** argv) {
       }
     }
     const double h0 = -MaxJumpHeight{in}.fitness(x0)[0];
-    std::printf("%s model, %s activations: jump height %.4f m\n", which.c_str(),
-                start.empty() ? "the scenario's" : start.c_str(), h0);
+    std::printf("%s model, %s activations: objective %.4f m (range-of-motion penalty %g m per degree)\n",
+                which.c_str(), start.empty() ? "the scenario's" : start.c_str(), h0, rom_weight);
     fs::create_directories(out);
     const fs::path checkpoint = out / "activations_optimised.toml";
     auto header = [&](unsigned gen, double h) {
       return "# activations maximising jump height from the estimated touchdown state (examples/thesis/optimise_jump,\n# " +
              which + " model, generation " + std::to_string(gen) + " of " + std::to_string(generations) +
              ", CMA-ES x " + std::to_string(islands) + " islands, seed " + std::to_string(seed) + (start.empty() ? "" : ", start " + start) +
-             "); jump height " + fmt_double(h) + " m\n";
+             ", range-of-motion penalty " + fmt_double(rom_weight, "%g") + " m per degree); objective " + fmt_double(h) + " m\n";
     };
 
     // islands of CMA-ES (one generation per evolve call, memory kept), each population seeded with
@@ -205,17 +273,20 @@ int main(int argc, char** argv) {
       }
       write_activations(checkpoint, *in, xbest, header(g, best));
       const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      std::printf("generation %3u: best jump height %.4f m (%.0f s, %u simulations; checkpoint %s)\n", g, best, s,
+      std::printf("generation %3u: best objective %.4f m (%.0f s, %u simulations; checkpoint %s)\n", g, best, s,
                   g * pop_size * islands, checkpoint.string().c_str());
       std::fflush(stdout);
     }
 
     // the best: its simulation
-    const auto r = run(*in, xbest);
+    const simulate::Simulation sim = resolve(*in, xbest);
+    const auto r = run(sim);
     simulate::write_summary(r, (out / "summary.json").string());
     simulate::write_timeseries(r, (out / "timeseries.csv").string());
-    std::printf("best: take-off %s at %.4f s, jump height %.4f m, take-off CoM vy %.3f m/s\n", r.taken_off ? "yes" : "NO",
-                r.contact_time_s, r.jump_height_m, r.takeoff_com_vy);
+    std::printf("best: take-off %s at %.4f s, jump height %.4f m, take-off CoM vy %.3f m/s; %.2f deg outside the ranges"
+                " of motion\n", r.taken_off ? "yes" : "NO", r.contact_time_s, r.jump_height_m, r.takeoff_com_vy,
+                range_of_motion_excursion_deg(sim, r));
+    print_ranges(sim, r);
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "optimise_jump: %s\n", e.what());

@@ -1,20 +1,20 @@
 # examples/thesis/optimise_jump: two CMA-ES generations on the pin scenario improve on (or keep) the
-# Appendix 5 jump height, leave a checkpoint, and a run started from the checkpoint begins at the
-# checkpoint's jump height (resume).
+# Appendix 5 objective (jump height less the range-of-motion penalty), leave a checkpoint, and a run
+# started from the checkpoint begins at the checkpoint's objective (resume).
 execute_process(COMMAND "${EXE}" "${SCENARIO}" "${OUT}" --generations 2 --islands 1 --seed 3
   RESULT_VARIABLE rc OUTPUT_VARIABLE text ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "optimise_jump failed (${rc}): ${text}${err}")
 endif()
-string(REGEX MATCH "the scenario's activations: jump height (-?[0-9.]+) m" _ "${text}")
+string(REGEX MATCH "the scenario's activations: objective (-?[0-9.]+) m" _ "${text}")
 set(h0 ${CMAKE_MATCH_1})
-string(REGEX MATCH "generation   2: best jump height (-?[0-9.]+) m" _ "${text}")
+string(REGEX MATCH "generation   2: best objective (-?[0-9.]+) m" _ "${text}")
 set(h2 ${CMAKE_MATCH_1})
 if(h0 STREQUAL "" OR h2 STREQUAL "")
   message(FATAL_ERROR "no progress lines in: ${text}")
 endif()
 if(h2 LESS h0)
-  message(FATAL_ERROR "the best jump height fell: ${h0} -> ${h2}")
+  message(FATAL_ERROR "the best objective fell: ${h0} -> ${h2}")
 endif()
 if(NOT EXISTS "${OUT}/activations_optimised.toml")
   message(FATAL_ERROR "no checkpoint ${OUT}/activations_optimised.toml")
@@ -24,8 +24,8 @@ execute_process(COMMAND "${EXE}" "${SCENARIO}" "${OUT}/resumed" --generations 0
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "optimise_jump --start failed (${rc}): ${text2}${err}")
 endif()
-string(REGEX MATCH "activations_optimised.toml activations: jump height (-?[0-9.]+) m" _ "${text2}")
+string(REGEX MATCH "activations_optimised.toml activations: objective (-?[0-9.]+) m" _ "${text2}")
 if(NOT CMAKE_MATCH_1 STREQUAL h2)
-  message(FATAL_ERROR "resumed at jump height '${CMAKE_MATCH_1}', the checkpoint had ${h2}")
+  message(FATAL_ERROR "resumed at objective '${CMAKE_MATCH_1}', the checkpoint had ${h2}")
 endif()
 message(STATUS "optimise_jump: ${h0} -> ${h2} m in two generations; resumed at ${CMAKE_MATCH_1} m")
