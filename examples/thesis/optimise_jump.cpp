@@ -8,8 +8,9 @@
 // motion (thesis Table 7.5, §7.5.4: the scenario's joint ranges, models/drop_jump/data/joints.toml),
 // the largest excursion of each joint over the simulation summed over the joints; W is 0.1 m per
 // degree unless --range-of-motion-penalty gives it (0: jump height alone, the body free to fold).
+// --sigma: CMA-ES's initial step size (pagmo's sigma0; 0.1).
 //   optimise_jump SCENARIO OUTDIR [--generations N] [--islands N] [--seed S] [--start ACTIVATIONS.toml]
-//                 [--range-of-motion-penalty W]
+//                 [--range-of-motion-penalty W] [--sigma S]
 // SCENARIO: examples/thesis/drop_jump.toml (compliant) or drop_jump_pin.toml. Prints the best
 // objective after every generation and rewrites OUTDIR/activations_optimised.toml (the checkpoint: the
 // best activations so far, a scenario fragment) each time; at the end the best's jump height, take-off
@@ -127,23 +128,22 @@ double range_of_motion_excursion_deg(const simulate::Simulation& sim, const simu
   return sum;
 }
 
-// jump height (m) of a simulation, or a graded penalty where there is none: a simulation that
-// does not leave the ground moving up (by t_end; a take-off with the CoM falling is the feet drawn
-// up, not a jump) scores below every one that jumps (-2 m), graded by its CoM height at the end,
-// so that a population stuck on the ground still has a direction (CMA-ES stops on a flat population)
-double jump_score(const simulate::SimulationResult& r) {
-  if (r.taken_off && r.takeoff_com_vy > 0) return r.jump_height_m;
-  double com = 0;
-  for (std::size_t c = 0; c < r.columns.size(); ++c)
-    if (r.columns[c] == "com_y_m" && !r.rows.empty()) com = r.rows.back()[c];
-  return -2.0 + (com - r.standing_com_height_m);
+// the jump height (m) of a simulation, continued below a jump so that every population has a
+// direction (CMA-ES stops on a flat one): a take-off with the CoM falling scores its CoM height above
+// standing less the drop its speed would add (vy |vy| / 2g: the score rises smoothly through vy = 0);
+// a simulation still on the ground at t_end scores below every take-off, -2 m plus its CoM height at
+// the end above standing
+double jump_score(const simulate::Simulation& sim, const simulate::SimulationResult& r) {
+  if (!r.taken_off) return -2.0 + r.jump_height_m;
+  const double vy = r.takeoff_com_vy, g = std::abs(sim.p[sim.jump.gravity]);
+  return r.jump_height_m - (vy < 0 ? vy * vy / (2 * g) : 0.0);
 }
 
 // the objective (m, maximised): the jump score less the range-of-motion penalty
 double objective(const Inputs& in, const std::vector<double>& x) {
   const simulate::Simulation sim = resolve(in, x);
   const simulate::SimulationResult r = run(sim);
-  return jump_score(r) - in.rom_weight * range_of_motion_excursion_deg(sim, r);
+  return jump_score(sim, r) - in.rom_weight * range_of_motion_excursion_deg(sim, r);
 }
 
 // each joint's range over the simulation against its range of motion, one line per joint
@@ -186,7 +186,7 @@ struct MaxJumpHeight {
 int main(int argc, char** argv) {
   if (argc < 3) {
     std::fprintf(stderr, "usage: %s SCENARIO OUTDIR [--generations N] [--islands N] [--seed S] [--start FILE]"
-                 " [--range-of-motion-penalty W]\n",
+                 " [--range-of-motion-penalty W] [--sigma S]\n",
                  argv[0]);
     return 2;
   }
@@ -194,7 +194,7 @@ int main(int argc, char** argv) {
     const fs::path out = argv[2];
     std::string start;
     unsigned generations = 40, islands = 2, seed = 1;
-    double rom_weight = kRangeOfMotionWeight;
+    double rom_weight = kRangeOfMotionWeight, sigma = 0.1;
     for (int i = 3; i + 1 < argc; i += 2) {
       const std::string a = argv[i], v = argv[i + 1];
       if (a == "--generations") generations = static_cast<unsigned>(std::stoul(v));
@@ -202,6 +202,7 @@ int main(int argc, char** argv) {
       else if (a == "--seed") seed = static_cast<unsigned>(std::stoul(v));
       else if (a == "--start") start = v;
       else if (a == "--range-of-motion-penalty") rom_weight = std::stod(v);
+      else if (a == "--sigma") sigma = std::stod(v);
       else {
         std::fprintf(stderr, "optimise_jump: unknown option '%s'\n", a.c_str());
         return 2;
@@ -256,7 +257,7 @@ int main(int argc, char** argv) {
     for (unsigned k = 0; k < islands; ++k) {
       pagmo::population pop(prob, pop_size - 1, seed + k);
       pop.push_back(x0);
-      archi.push_back(pagmo::algorithm{pagmo::cmaes(1, -1, -1, -1, -1, 0.1, 0.0, 0.0, true, true, seed + k)}, pop);
+      archi.push_back(pagmo::algorithm{pagmo::cmaes(1, -1, -1, -1, -1, sigma, 0.0, 0.0, true, true, seed + k)}, pop);
     }
     const auto t0 = std::chrono::steady_clock::now();
     double best = h0;
