@@ -143,8 +143,9 @@ long peak_memory_added_kib(const std::function<void()>& run) {
 }
 
 // how a whole simulation is run: the scenario (its Newton matrices from the analytic Jacobian, or
-// from difference quotients), or the reference driver of tests/reference on the same data
-enum class Driver { analytic, difference_quotient, reference };
+// from difference quotients; with the analytic one and SUNDIALS' own unoptimised vector
+// operations), or the reference driver of tests/reference on the same data
+enum class Driver { analytic, difference_quotient, sundials_vector_ops, reference };
 
 // one whole drop-jump simulation (touchdown to take-off) of a thesis scenario, best of `repeats`
 Case measure_simulation(const std::string& name, const kanegen::Model& m, const std::string& scenario, Driver driver,
@@ -156,6 +157,7 @@ Case measure_simulation(const std::string& name, const kanegen::Model& m, const 
   if (driver == Driver::difference_quotient)
     sim.integrator.jacobian = simulate::IntegratorSpec::Jacobian::difference_quotient;
   const legacy::DropJumpSetup setup = legacy::setup_of(sim, true);
+  if (driver == Driver::sundials_vector_ops) setenv("KANEGEN_SUNDIALS_VECTOR_OPS", "1", 1);
   Case c;
   c.name = name;
   c.dof = m.nu();
@@ -193,6 +195,7 @@ Case measure_simulation(const std::string& name, const kanegen::Model& m, const 
     a.join();
     b.join();
   });
+  unsetenv("KANEGEN_SUNDIALS_VECTOR_OPS");
   return c;
 }
 
@@ -260,9 +263,11 @@ int main(int argc, char** argv) {
   const SimulationCase simulations[] = {
       {"drop_jump_compliant_sim", &compliant, "drop_jump.toml", Driver::analytic},
       {"drop_jump_compliant_dq", &compliant, "drop_jump.toml", Driver::difference_quotient},
+      {"drop_jump_compliant_sundials_ops", &compliant, "drop_jump.toml", Driver::sundials_vector_ops},
       {"drop_jump_compliant_reference", &compliant, "drop_jump.toml", Driver::reference},
       {"drop_jump_pin_sim", &pin, "drop_jump_pin.toml", Driver::analytic},
       {"drop_jump_pin_dq", &pin, "drop_jump_pin.toml", Driver::difference_quotient},
+      {"drop_jump_pin_sundials_ops", &pin, "drop_jump_pin.toml", Driver::sundials_vector_ops},
       {"drop_jump_pin_reference", &pin, "drop_jump_pin.toml", Driver::reference}};
   for (const SimulationCase& sc : simulations)
     if (only_simulation.empty() || only_simulation == sc.name)

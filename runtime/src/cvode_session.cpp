@@ -4,9 +4,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <new>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -34,11 +36,20 @@ struct SecondOrderSolver {
   Eigen::MatrixXd J;                // n x n, the last difference-quotient Jacobian
   Eigen::MatrixXd S;                // n - nq (or n when not structured)
   Eigen::PartialPivLU<Eigen::MatrixXd> lu;
-  Eigen::VectorXd d, rhs;           // D's diagonal (nq); scratch (n)
+  Eigen::VectorXd d, rhs, product;  // D's diagonal (nq); scratch (n), (n)
   Eigen::MatrixXd A21;              // (n - nq) x nq
   std::vector<char> inert;          // (n) 1: no right-hand side component reads this state
   SecondOrderSolver(int n_, int nq_)
-      : n(n_), nq(nq_), J(n_, n_), S(n_, n_), lu(n_), d(nq_), rhs(n_), A21(n_ - nq_, nq_), inert(n_, 0) {}
+      : n(n_), nq(nq_), J(n_, n_), S(n_, n_), lu(n_), d(nq_), rhs(n_), product(n_), A21(n_ - nq_, nq_), inert(n_, 0) {}
+
+  // x = N^-1 b through the factorisation, in place and without temporaries: P, then L and U as
+  // Eigen's PartialPivLU::solve does them (the same arithmetic)
+  template <class Out, class In>
+  void lu_solve(Out&& x, const In& b) const {
+    x.noalias() = lu.permutationP() * b;
+    lu.matrixLU().template triangularView<Eigen::UnitLower>().solveInPlace(x);
+    lu.matrixLU().template triangularView<Eigen::Upper>().solveInPlace(x);
+  }
 
   // the structure of J: q rows zero in the q columns and in every w column but their own u
   bool second_order() const {
@@ -90,12 +101,15 @@ int so_solve(SUNLinearSolver s, SUNMatrix, N_Vector x, N_Vector b, sunrealtype) 
   Eigen::Map<const Eigen::VectorXd> bb(N_VGetArrayPointer(b), n);
   Eigen::Map<Eigen::VectorXd> xx(N_VGetArrayPointer(x), n);
   if (!c.structured) {
-    xx = c.lu.solve(bb);
+    c.rhs = bb;
+    c.lu_solve(xx, c.rhs);
     return SUNLS_SUCCESS;
   }
   // z = S^-1 (b_w - A21 a), x_q = a - D z_u
-  c.rhs.head(m).noalias() = bb.tail(m) - c.A21 * bb.head(nq);
-  xx.tail(m) = c.lu.solve(c.rhs.head(m));
+  auto product = c.product.head(m);
+  product.noalias() = c.A21 * bb.head(nq);
+  c.rhs.head(m) = bb.tail(m) - product;
+  c.lu_solve(xx.tail(m), c.rhs.head(m));
   xx.head(nq) = bb.head(nq) - c.d.cwiseProduct(xx.segment(nq, nq));
   return SUNLS_SUCCESS;
 }
@@ -218,7 +232,9 @@ CvodeSession::CvodeSession(int n) : n_(n) {
   cvode_check(SUNContext_Create(nullptr, &sun_), "SUNContext_Create");
   y_ = N_VNew_Serial(n, sun_);
   if (!y_) throw std::runtime_error("CVODE: cannot allocate the state vector");
-  detail::use_compiled_serial_ops(y_);
+  // KANEGEN_SUNDIALS_VECTOR_OPS=1 keeps SUNDIALS' own (the bench's baseline)
+  const char* library_ops = std::getenv("KANEGEN_SUNDIALS_VECTOR_OPS");
+  if (!library_ops || std::string(library_ops) != "1") detail::use_compiled_serial_ops(y_);
   N_VConst(0.0, y_);
 }
 
