@@ -21,7 +21,7 @@ void add_diagnose_command(CLI::App& app) {
   cmd->add_flag("--quiet", o->quiet, "no progress lines");
 #ifdef KANEGEN_WITH_MPI
   cmd->add_flag("--mpi", o->mpi, "every fit's islands on MPI ranks: mpirun -n N kanegen diagnose ... --mpi (rank 0 writes)");
-  cmd->add_option("--mpi-silence", o->mpi_silence_s, kMpiSilenceHelp)->capture_default_str();
+  cmd->add_option("--mpi-silence", o->mpi_silence_s, kMpiSilenceHelp)->capture_default_str()->check(CLI::Range(2.0, 1e9));
 #endif
   cmd->callback([o]() {
 #ifdef KANEGEN_WITH_MPI

@@ -30,7 +30,7 @@ void add_match_command(CLI::App& app) {
   cmd->add_flag("--quiet", o->quiet, "no progress lines");
 #ifdef KANEGEN_WITH_MPI
   cmd->add_flag("--mpi", o->mpi, "islands on MPI ranks: mpirun -n N kanegen match ... --mpi (rank 0 writes)");
-  cmd->add_option("--mpi-silence", o->mpi_silence_s, kMpiSilenceHelp)->capture_default_str();
+  cmd->add_option("--mpi-silence", o->mpi_silence_s, kMpiSilenceHelp)->capture_default_str()->check(CLI::Range(2.0, 1e9));
 #endif
   cmd->add_option("--set", o->sets, "name=value: a number of the scenario")->take_all();
   cmd->add_option("--match-set", o->match_sets,

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <list>
 #include <mutex>
@@ -41,6 +42,10 @@ std::string largest_components(const fit::Objective& o, const std::vector<double
 #ifdef KANEGEN_WITH_MPI
 void run_on_mpi_ranks(double silence_s, const std::function<void(fit::IslandRunner&)>& rank0,
                       const std::function<void(std::vector<LoadedMatch>& keep)>& worker_setup) {
+  // No barrier at the start of MPI_Finalize (OpenMPI): with a process dead, OpenMPI 4.1's barrier
+  // now and then waits for ever; the ranks need none, as rank 0 finalises only after every live
+  // worker has said goodbye. A value the user set is kept.
+  setenv("OMPI_MCA_async_mpi_finalize", "1", 0);
   // a worker's main thread sends its heartbeats while another thread evolves
   int provided = 0;
   MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
@@ -54,7 +59,7 @@ void run_on_mpi_ranks(double silence_s, const std::function<void(fit::IslandRunn
     } else {
       auto runner = fit::mpi_runner(silence_s);
       rank0(*runner);
-      fit::mpi_stop_workers();
+      runner->stop_workers();
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "kanegen (rank %d): %s\n", rank, e.what());

@@ -50,7 +50,8 @@ void resolve_problems_from_match_files();
 // the help of --mpi-silence (match, diagnose)
 inline constexpr const char* kMpiSilenceHelp =
     "seconds a worker rank may be silent before it is taken for dead and its island evolved elsewhere "
-    "(run under mpirun --enable-recovery, or a dying process ends the job)";
+    "(at least 2: a worker sends a heartbeat every second; run under mpirun --enable-recovery, or a dying "
+    "process ends the job)";
 
 // under mpirun: rank 0 runs `rank0` with a runner that evolves the islands on the other ranks;
 // these first run `worker_setup` (to register or resolve the problems they will be sent; what it

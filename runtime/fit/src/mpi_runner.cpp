@@ -6,10 +6,12 @@
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <future>
 #include <stdexcept>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include <mpi.h>
@@ -19,7 +21,7 @@
 namespace kanegen::fit {
 namespace {
 
-enum Tag : int { kTask = 1, kResult = 2, kFailed = 3, kStop = 4, kAlive = 5 };
+enum Tag : int { kTask = 1, kResult = 2, kFailed = 3, kStop = 4, kAlive = 5, kBye = 6 };
 
 using Clock = std::chrono::steady_clock;
 constexpr auto kHeartbeat = std::chrono::seconds(1);
@@ -49,6 +51,14 @@ std::string receive_text(int from, int tag, MPI_Status& st) {
   return receive_probed(st);
 }
 
+// what rank 0 knows of the other ranks, by rank (rank 0 is never a worker): taken for dead, and
+// when it was last heard from (a task sent counts)
+struct Ranks {
+  explicit Ranks(std::size_t n) : dead(n, 0), heard(n, Clock::now()) {}
+  std::vector<char> dead;
+  std::vector<Clock::time_point> heard;
+};
+
 // a task: "<index> <generations>\n" then the island
 std::string task_text(std::size_t index, unsigned generations, const std::string& island) {
   return std::to_string(index) + " " + std::to_string(generations) + "\n" + island;
@@ -62,9 +72,9 @@ std::string task_text(std::size_t index, unsigned generations, const std::string
 // ones and it is sent nothing more. With no worker left, rank 0 evolves the rest in threads.
 class Round {
  public:
-  Round(const std::vector<std::string>& islands, unsigned generations, std::vector<char>& dead, double silence_s)
-      : islands_(islands), generations_(generations), dead_(dead), silence_(silence_s),
-        out_(islands.size()), failed_by_(islands.size()), task_of_(dead.size(), -1), heard_(dead.size()) {
+  Round(const std::vector<std::string>& islands, unsigned generations, Ranks& ranks, double silence_s)
+      : islands_(islands), generations_(generations), dead_(ranks.dead), heard_(ranks.heard), silence_(silence_s),
+        out_(islands.size()), failed_by_(islands.size()), task_of_(ranks.dead.size(), -1) {
     for (std::size_t i = 0; i < islands.size(); ++i) waiting_.push_back(i);
     had_workers_ = live_workers() > 0;
   }
@@ -120,8 +130,8 @@ class Round {
   }
 
   void take(int w, int tag, const std::string& msg) {
-    if (dead_[w]) return;  // late news from a worker given up: its island is done elsewhere
     heard_[w] = Clock::now();
+    if (dead_[w]) return;  // late news from a worker given up: its island is done elsewhere
     if (tag == kAlive) return;
     const std::size_t nl = msg.find('\n');
     const std::size_t index = std::stoul(msg.substr(0, nl));
@@ -165,58 +175,115 @@ class Round {
   const std::vector<std::string>& islands_;
   const unsigned generations_;
   std::vector<char>& dead_;
+  std::vector<Clock::time_point>& heard_;
   const double silence_;
   std::vector<std::string> out_;
   std::vector<std::vector<int>> failed_by_;
   std::vector<std::size_t> waiting_;  // in order
   std::vector<long> task_of_;         // the island each worker has, -1: idle
-  std::vector<Clock::time_point> heard_;
   std::size_t done_ = 0;
   bool had_workers_ = false;  // at the round's start
 };
 
-class MpiRunner : public IslandRunner {
+// Every rank is sent its stop, the ones taken for dead too, and rank 0 takes in what still comes
+// until each has said goodbye or has been silent for longer than the limit, counted from the stop
+// (a message sent long ago need not be visible to the first probe). A rank taken for dead that was
+// only slow may still be evolving its island: it says so every second, and its result is received
+// (and dropped) here, else its send would wait for ever and the job never end. A worker that finds
+// a stop waiting before it sends a result says goodbye instead.
+void stop_ranks(Ranks& ranks, double silence_s) {
+  MPI_Comm_set_errhandler(MPI_COMM_WORLD, MPI_ERRORS_RETURN);  // a send to a dead rank fails, not the job
+  std::vector<char> waiting(ranks.dead.size(), 1);
+  waiting[0] = 0;
+  for (std::size_t r = 1; r < waiting.size(); ++r) send_text("", static_cast<int>(r), kStop);
+  std::fill(ranks.heard.begin(), ranks.heard.end(), Clock::now());
+  for (;;) {
+    int flag = 0;
+    MPI_Status st;
+    MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &st);
+    if (flag) {
+      receive_probed(st);
+      ranks.heard[st.MPI_SOURCE] = Clock::now();
+      if (st.MPI_TAG == kBye) waiting[st.MPI_SOURCE] = 0;
+      continue;
+    }
+    const auto now = Clock::now();
+    bool any = false;
+    for (std::size_t r = 1; r < waiting.size(); ++r) {
+      if (waiting[r] && std::chrono::duration<double>(now - ranks.heard[r]).count() > silence_s) waiting[r] = 0;
+      any = any || waiting[r];
+    }
+    if (!any) return;
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+}
+
+class MpiRunner : public MpiIslandRunner {
  public:
-  explicit MpiRunner(double silence_s) : silence_(silence_s), dead_(static_cast<std::size_t>(world_size()), 0) {}
+  explicit MpiRunner(double silence_s) : silence_(silence_s), ranks_(static_cast<std::size_t>(world_size())) {}
 
   std::vector<std::string> evolve(const std::vector<std::string>& islands, unsigned generations) override {
-    if (dead_.size() < 2) return thread_runner()->evolve(islands, generations);
-    return Round(islands, generations, dead_, silence_).run();
+    if (ranks_.dead.size() < 2) return thread_runner()->evolve(islands, generations);
+    return Round(islands, generations, ranks_, silence_).run();
   }
+
+  void stop_workers() override { stop_ranks(ranks_, silence_); }
 
  private:
   double silence_;
-  std::vector<char> dead_;  // by rank; rank 0 is never a worker
+  Ranks ranks_;
 };
 
 // fault injection for tests: KANEGEN_MPI_FAIL_ONCE=<rank> fails that rank's first task,
-// KANEGEN_MPI_DIE_ONCE=<rank> kills the rank's process (SIGKILL) when its first task arrives
+// KANEGEN_MPI_DIE_ONCE=<rank> kills the rank's process (SIGKILL) when its first task arrives,
+// KANEGEN_MPI_STALL_ONCE=<rank>:<seconds> makes it sleep that long, silent, before its first task
 bool injected_for(const char* variable, int rank) {
   const char* v = std::getenv(variable);
   return v && std::atoi(v) == rank;
 }
 
-// the island evolved in a thread while this one tells rank 0, every second, that it is alive
+double injected_stall_s(int rank) {
+  const char* v = std::getenv("KANEGEN_MPI_STALL_ONCE");
+  const char* colon = v ? std::strchr(v, ':') : nullptr;
+  return colon && std::atoi(v) == rank ? std::atof(colon + 1) : 0.0;
+}
+
+// a stop from rank 0 already waiting behind the task just received: rank 0 has finished
+bool stop_waiting() {
+  int flag = 0;
+  MPI_Iprobe(0, kStop, MPI_COMM_WORLD, &flag, MPI_STATUS_IGNORE);
+  return flag != 0;
+}
+
+// a worker's last message: rank 0 waits for it after sending the stops
+void say_goodbye() { send_text("", 0, kBye); }
+
+// the island evolved in a thread while this one tells rank 0 that it is alive, at once and then
+// every second
 std::string evolve_with_heartbeat(const std::string& island, unsigned generations) {
   auto evolved = std::async(std::launch::async, [&] { return evolve_island(island, generations); });
-  while (evolved.wait_for(kHeartbeat) != std::future_status::ready) send_text("", 0, kAlive);
+  do send_text("", 0, kAlive);
+  while (evolved.wait_for(kHeartbeat) != std::future_status::ready);
   return evolved.get();
 }
 
 }  // namespace
 
-std::unique_ptr<IslandRunner> mpi_runner(double silence_s) { return std::make_unique<MpiRunner>(silence_s); }
+std::unique_ptr<MpiIslandRunner> mpi_runner(double silence_s) { return std::make_unique<MpiRunner>(silence_s); }
 
 void mpi_worker_loop() {
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   bool fail_next = injected_for("KANEGEN_MPI_FAIL_ONCE", rank);
   const bool die = injected_for("KANEGEN_MPI_DIE_ONCE", rank);
+  double stall_s = injected_stall_s(rank);
   for (;;) {
     MPI_Status st;
     const std::string msg = receive_text(0, MPI_ANY_TAG, st);
-    if (st.MPI_TAG == kStop) return;
-    if (die) std::raise(SIGKILL);
+    if (st.MPI_TAG == kTask && die) std::raise(SIGKILL);
+    if (st.MPI_TAG == kTask && stall_s > 0)
+      std::this_thread::sleep_for(std::chrono::duration<double>(std::exchange(stall_s, 0.0)));
+    if (st.MPI_TAG == kStop || stop_waiting()) return say_goodbye();
     const std::size_t nl = msg.find('\n');
     const std::string head = msg.substr(0, nl);
     const std::size_t index = std::stoul(head);
@@ -226,18 +293,13 @@ void mpi_worker_loop() {
         fail_next = false;
         throw std::runtime_error("injected failure (KANEGEN_MPI_FAIL_ONCE)");
       }
-      send_text(std::to_string(index) + "\n" + evolve_with_heartbeat(msg.substr(nl + 1), generations), 0, kResult);
+      const std::string evolved = evolve_with_heartbeat(msg.substr(nl + 1), generations);
+      if (stop_waiting()) return say_goodbye();  // taken for dead meanwhile: rank 0 wants no result
+      send_text(std::to_string(index) + "\n" + evolved, 0, kResult);
     } catch (const std::exception& e) {
       send_text(std::to_string(index) + "\n" + e.what(), 0, kFailed);
     }
   }
-}
-
-void mpi_stop_workers() {
-  // every rank, the ones taken for dead too (one that was only slow waits for this); a send to a
-  // dead one returns an error, not ending the job
-  MPI_Comm_set_errhandler(MPI_COMM_WORLD, MPI_ERRORS_RETURN);
-  for (int r = 1; r < world_size(); ++r) send_text("", r, kStop);
 }
 
 }  // namespace kanegen::fit

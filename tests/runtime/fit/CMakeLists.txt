@@ -26,14 +26,18 @@ add_test(NAME examples_match_hopper_twin
     ${CMAKE_CURRENT_BINARY_DIR}/hopper_twin)
 set_tests_properties(examples_match_hopper_twin PROPERTIES ENVIRONMENT "KANEGEN_CACHE_DIR=${CMAKE_BINARY_DIR}/model-cache")
 
-# kanegen match on 2 and 3 MPI ranks (loopback) against the threads' result, with a worker failing
+# kanegen match on 2 and 3 MPI ranks (loopback) against the threads' result, with a worker failing,
+# dying and stalling; the probe tells whether this machine's OpenMPI survives a dead process
 find_program(KANEGEN_MPIRUN mpirun)
 if(KANEGEN_MPIRUN AND KANEGEN_WITH_MPI)
+  find_package(MPI COMPONENTS CXX REQUIRED)
+  add_executable(kanegen_mpi_recovery_probe mpi_recovery_probe.cpp)
+  target_link_libraries(kanegen_mpi_recovery_probe PRIVATE MPI::MPI_CXX)
   add_test(NAME examples_match_mpi
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi_test.sh $<TARGET_FILE:kanegen> ${PROJECT_SOURCE_DIR}
-      ${CMAKE_CURRENT_BINARY_DIR}/mpi)
+      ${CMAKE_CURRENT_BINARY_DIR}/mpi $<TARGET_FILE:kanegen_mpi_recovery_probe>)
   set_tests_properties(examples_match_mpi PROPERTIES ENVIRONMENT "KANEGEN_CACHE_DIR=${CMAKE_BINARY_DIR}/model-cache"
-    TIMEOUT 300)
+    TIMEOUT 400 SKIP_RETURN_CODE 77)
 endif()
 
 # the thesis twin experiment, short version (six hidden numbers of the compliant drop jump)

@@ -75,6 +75,15 @@ TEST(MatchFile, AnIncludeRemovesTrialsAndParametersByName) {
   EXPECT_EQ(m.optimiser.start_spread, 0.02);
 }
 
+TEST(MatchFile, AMatchWithNothingToVaryIsAnError) {
+  const std::string base = write("base.toml", match_text(""));
+  const std::string e = error_of("none.toml", "format = \"kanegen.match/1\"\ninclude = [\"" + base + "\"]\n"
+      "[remove]\nparameter = [\"activation.knee_extensor.a[12]\",\n"
+      "  \"contact_group.forefoot.k1\", \"initial.com_velocity.y\"]\n");
+  EXPECT_NE(e.find("no [[parameter]] is left to vary"), std::string::npos) << e;
+  EXPECT_NE(e.find("kanegen_match_file_test_"), std::string::npos) << "not located: " << e;
+}
+
 // each mistake at its line (what match_text appends starts at line 28, its first key at 29)
 TEST(MatchFile, MistakesAreLocated) {
   const struct {
