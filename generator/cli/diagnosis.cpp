@@ -30,13 +30,15 @@ class Diagnosis {
     fs::create_directories(out_);
     j_["diagnosis"] = fs::absolute(d.file).string();
     j_["rule"] = {{"fit", "control fit - candidate fit > spread + per_parameter x new numbers"},
-                  {"held_out", "mean held-out (control) - mean held-out (candidate) > spread"},
+                  {"held_out", "mean held-out (control) - mean held-out (candidate) > held_out_spread"},
                   {"control", "the round's base refitted as its candidates are (from its own fit, the same budget), "
                               "without a mechanism"},
                   {"spread", "max(min_spread, the range over the seeds of the base fit, of the round's control fit "
                              "and of the candidate's fit)"},
+                  {"held_out_spread", "max(spread, the range over the held-out seeds of the control's and of the "
+                                      "candidate's mean held-out score)"},
                   {"per_parameter", d.rule.per_parameter}, {"min_spread", d.rule.min_spread},
-                  {"seeds", d.seeds}, {"candidate_seeds", d.candidate_seeds},
+                  {"seeds", d.seeds}, {"candidate_seeds", d.candidate_seeds}, {"held_out_seeds", d.held_out_seeds},
                   {"fit_budget", d.fit_budget}, {"held_out_budget", d.held_out_budget}};
     if (d.screening_budget > 0)
       j_["screening"] = {{"what", "each candidate fitted with only its new numbers varied, from the base's fit; "
@@ -87,7 +89,8 @@ class Diagnosis {
     simulations_ += state_.assessed.held_out_simulations;  // the best seed's fit is counted above
     say(fmt::format("base: fit {:.4f} %, held out {:.4f} %, seed spread {:.4f}", best.score, state_.assessed.held_out_mean(), spread_));
     j_["base"] = {{"model", state_.model}, {"fit", best.score}, {"seeds", Json::array()}, {"spread", spread_},
-                  {"held_out", held_out_json(state_.assessed)}, {"held_out_mean", state_.assessed.held_out_mean()}};
+                  {"held_out", held_out_json(state_.assessed)}, {"held_out_seeds", state_.assessed.held_out_seed_means},
+                  {"held_out_mean", state_.assessed.held_out_mean()}};
     for (const Fit& f : seeds) j_["base"]["seeds"].push_back(f.score);
     LoadedMatch where = load_match_and_model(best.match, {}, {fmt::format("scenario={}/best.toml", best.out)});
     j_["where"] = residuals_json(*where.objective, d_.phases, "2-14,16-26", {}, 10);
@@ -120,6 +123,10 @@ class Diagnosis {
 
   // the spread a candidate's gains must beat: the base's, the control's and its own seed range
   double spread_for(const Assessed& a) const { return std::max({spread_, control_.seed_range(), a.seed_range()}); }
+  // the spread a candidate's held-out gain must beat: that, and the held-out refits' own seed ranges
+  double held_out_spread_for(const Assessed& a) const {
+    return std::max({spread_for(a), control_.held_out_seed_range(), a.held_out_seed_range()});
+  }
 
   // one candidate: its files, fit, held-out refits and the rule's verdict; its record in `r`
   bool candidate(const Mechanism& mech, unsigned round, const std::string& base_name, Json& r, Assessed& a) {
@@ -128,14 +135,14 @@ class Diagnosis {
     a = refit(match, dir);
     const int n = new_numbers(match, state_.assessed.fitted.match);
     const double spread = spread_for(a);
-    const double need_fit = spread + d_.rule.per_parameter * n, need_held = spread;
+    const double need_fit = spread + d_.rule.per_parameter * n, need_held = held_out_spread_for(a);
     const bool ok = fit_gain(a) > need_fit && (a.held_out.empty() || held_gain(a) > need_held);
     say(fmt::format("round {}, {}: fit {:.4f} % ({:+.4f}, needs {:.4f}; seed range {:.4f}), held out {:.4f} % ({:+.4f}, needs {:.4f}): {}",
                     round, mech.name, a.fitted.score, -fit_gain(a), need_fit, a.seed_range(), a.held_out_mean(), -held_gain(a), need_held,
                     ok ? "passes" : "fails"));
     r["candidates"].push_back({{"mechanism", mech.name}, {"description", mech.description}, {"signature", mech.signature},
                                {"new_numbers", n}, {"fit", a.fitted.score}, {"seeds", a.seed_scores}, {"spread", spread},
-                               {"held_out", held_out_json(a)},
+                               {"held_out", held_out_json(a)}, {"held_out_seeds", a.held_out_seed_means},
                                {"held_out_mean", a.held_out_mean()}, {"fit_improvement", fit_gain(a)}, {"fit_needed", need_fit},
                                {"held_out_improvement", held_gain(a)}, {"held_out_needed", need_held}, {"passed", ok},
                                {"files", dir}});
@@ -206,7 +213,7 @@ class Diagnosis {
                     control_.seed_range(), control_.held_out_mean()));
     Json r = {{"round", round}, {"candidates", Json::array()}, {"skipped", Json::array()},
               {"control", {{"fit", control_.fitted.score}, {"seeds", control_.seed_scores}, {"spread", control_.seed_range()},
-                           {"held_out", held_out_json(control_)},
+                           {"held_out", held_out_json(control_)}, {"held_out_seeds", control_.held_out_seed_means},
                            {"held_out_mean", control_.held_out_mean()}, {"files", cdir}}}};
     std::vector<std::pair<Assessed, const Mechanism*>> passed;
     for (const Mechanism* mech : screened(eligible(base_model, r), round, base_model.name, r)) {
@@ -226,7 +233,7 @@ class Diagnosis {
     // winner's held-out gain
     r["look_alikes"] = Json::array();
     for (const auto& [a, mech] : passed)
-      if (mech != &m && held_gain(win->first) - held_gain(a) <= std::max(spread_for(win->first), spread_for(a)))
+      if (mech != &m && held_gain(win->first) - held_gain(a) <= std::max(held_out_spread_for(win->first), held_out_spread_for(a)))
         r["look_alikes"].push_back({{"mechanism", mech->name}, {"held_out_improvement", held_gain(a)}});
     j_["rounds"].push_back(r);
     j_["accepted"].push_back({{"mechanism", m.name}, {"round", round}, {"files", fmt::format("{}/round_{}/{}", out_, round, m.name)},

@@ -41,6 +41,7 @@ struct DiagnosisSpec {
   std::vector<std::string> trial_specific;  // patterns of the varied numbers refitted on held-out trials
   std::vector<unsigned> seeds{1, 2};        // of the base fit; their spread enters the rule
   std::size_t candidate_seeds = 2;          // the first this many seeds fit each candidate and control (default: all)
+  std::size_t held_out_seeds = 1;           // the first this many seeds refit each held-out trial
   long fit_budget = 600, held_out_budget = 300;
   // screening: each candidate first fitted with only its new numbers varied (this many simulations,
   // 0: no screening); the best `screening_leaders` by that fit are assessed in full

@@ -21,8 +21,8 @@ DiagnosisSpec load_diagnosis(const std::string& path) {
   d.file = path;
   const simulate::ScenarioFile file = simulate::ScenarioFile::load(path, kDiagnosisFormat);
   const Table t(file.root(), "diagnosis");
-  t.only({"description", "match", "mechanisms", "trial_specific", "seeds", "candidate_seeds", "budget", "max_rounds", "phases",
-          "acceptance", "screening"});
+  t.only({"description", "match", "mechanisms", "trial_specific", "seeds", "candidate_seeds", "held_out_seeds", "budget",
+          "max_rounds", "phases", "acceptance", "screening"});
   d.match = beside(t.need("match"), t.string("match"));
   for (const std::string& m : t.strings("mechanisms")) d.mechanism_dirs.push_back(beside(t.need("mechanisms"), m));
   d.trial_specific = t.strings("trial_specific");
@@ -34,13 +34,16 @@ DiagnosisSpec load_diagnosis(const std::string& path) {
     }
     if (d.seeds.size() < 2) t.error("seeds", "give at least two seeds: their spread enters the acceptance rule");
   }
-  d.candidate_seeds = d.seeds.size();
-  if (t.has("candidate_seeds")) {
-    const double n = t.number("candidate_seeds");
+  // how many of the seeds, from the first
+  auto first_seeds = [&](const char* key, std::size_t dflt) {
+    if (!t.has(key)) return dflt;
+    const double n = t.number(key);
     if (n < 1 || n > static_cast<double>(d.seeds.size()) || n != std::floor(n))
-      t.error("candidate_seeds", fmt::format("candidate_seeds must be a whole number from 1 to the {} seeds", d.seeds.size()));
-    d.candidate_seeds = static_cast<std::size_t>(n);
-  }
+      t.error(key, fmt::format("{} must be a whole number from 1 to the {} seeds", key, d.seeds.size()));
+    return static_cast<std::size_t>(n);
+  };
+  d.candidate_seeds = first_seeds("candidate_seeds", d.seeds.size());
+  d.held_out_seeds = first_seeds("held_out_seeds", 1);
   if (t.has("budget")) {
     const Table b = t.table("budget");
     b.only({"fit", "held_out"});

@@ -145,11 +145,16 @@ Fit fit(fit::IslandRunner& runner, const std::string& match, const std::string& 
   return {match, out, score["fitted_mean"].get<double>(), score["simulations"].get<long>()};
 }
 
-double Assessed::seed_range() const {
-  if (seed_scores.empty()) return 0;
-  const auto [lo, hi] = std::minmax_element(seed_scores.begin(), seed_scores.end());
+namespace {
+double range(const std::vector<double>& v) {
+  if (v.empty()) return 0;
+  const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
   return *hi - *lo;
 }
+}  // namespace
+
+double Assessed::seed_range() const { return range(seed_scores); }
+double Assessed::held_out_seed_range() const { return range(held_out_seed_means); }
 
 double Assessed::held_out_mean() const {
   double s = 0;
@@ -158,16 +163,23 @@ double Assessed::held_out_mean() const {
 }
 
 Assessed assess(fit::IslandRunner& runner, const Fit& f, const DiagnosisSpec& d, const std::string& dir, bool quiet) {
-  Assessed a{f, {}, 0, {}, 0};
+  Assessed a{f, {}, 0, {}, 0, {}};
   const fit::MatchSpec m = fit::load_match(f.match);
+  std::vector<double> sums(d.held_out_seeds, 0.0);
   for (const fit::TrialSpec& t : m.trials) {
     if (t.fitted) continue;
     const std::string hd = dir + "/held_out_" + t.name;
     const std::string file = write_held_out_match(f, m, t, d.trial_specific, hd);
-    const Fit h = fit(runner, file, hd + "/fit", d.held_out_budget, d.seeds.front(), quiet, f.out + "/best.toml");
-    a.held_out[t.name] = h.score;
-    a.held_out_simulations += h.simulations;
+    for (std::size_t k = 0; k < d.held_out_seeds; ++k) {
+      const std::string out = k == 0 ? hd + "/fit" : fmt::format("{}/fit_seed_{}", hd, d.seeds[k]);
+      const Fit h = fit(runner, file, out, d.held_out_budget, d.seeds[k], quiet, f.out + "/best.toml");
+      a.held_out[t.name] = k == 0 ? h.score : std::min(a.held_out[t.name], h.score);
+      a.held_out_simulations += h.simulations;
+      sums[k] += h.score;
+    }
   }
+  if (!a.held_out.empty())
+    for (double s : sums) a.held_out_seed_means.push_back(s / static_cast<double>(a.held_out.size()));
   return a;
 }
 

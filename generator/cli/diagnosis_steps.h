@@ -44,12 +44,15 @@ struct Assessed {
   long held_out_simulations = 0;
   std::vector<double> seed_scores;  // the fit's, one per seed it was fitted with
   long seed_simulations = 0;        // of the other seeds' fits
+  std::vector<double> held_out_seed_means;  // the held-out trials' mean score, one per refitting seed
   long simulations() const { return fitted.simulations + held_out_simulations + seed_simulations; }
   double seed_range() const;
-  double held_out_mean() const;
+  double held_out_mean() const;        // of the trials' best refits
+  double held_out_seed_range() const;  // of held_out_seed_means
 };
 
-// the fit f with each held-out trial of its match refitted (dir/held_out_<trial>)
+// the fit f with each held-out trial of its match refitted with each of the first held_out_seeds
+// seeds (dir/held_out_<trial>/fit, fit_seed_S), the best refit the trial's score
 Assessed assess(fit::IslandRunner& runner, const Fit& f, const DiagnosisSpec& d, const std::string& dir, bool quiet);
 
 // the base of a round

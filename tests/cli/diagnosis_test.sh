@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The diagnosis suite's small version as a test (examples/diagnosis): a compliant knee hidden from
 # the rigid hopper is named, and nothing is named in the null case, against each case's truth.json
-# (which the engine never reads); the accepted candidate lowers the held-out score; a rerun resumes
+# (which the engine never reads); the rule's needs follow from the seeds' spreads, the held-out
+# refits' own included; the accepted candidate lowers the held-out score; a rerun resumes
 # from the files and gives the same diagnosis; kanegen residuals reads the base fit; a bad
 # diagnosis file is reported at its file:line:col; the lab's OpenSim files of a case, imported, are
 # the recording kanegen synthesize writes directly; a step whose match file changed is refitted.
@@ -26,13 +27,19 @@ for case in ("compliant_knee", "null"):
             assert len(r["candidates"]) <= d["screening"]["leaders"], r
             lead = [c["screening"]["improvement"] for c in r["candidates"]]
             assert all(o["improvement"] <= min(lead) for o in r["screened_out"]), r
-        k = d["rule"]["candidate_seeds"]
+        k, h = d["rule"]["candidate_seeds"], d["rule"]["held_out_seeds"]
         assert len(r["control"]["seeds"]) == k and r["control"]["fit"] == min(r["control"]["seeds"]), r["control"]
+        assert len(r["control"]["held_out_seeds"]) == h, r["control"]
+        rng = lambda v: max(v) - min(v)
         for c in r["candidates"]:
             assert len(c["seeds"]) == k and c["fit"] == min(c["seeds"]), c   # the best of its own seeds
             spreads = [d["base"]["spread"], max(r["control"]["seeds"]) - min(r["control"]["seeds"]), max(c["seeds"]) - min(c["seeds"])]
             assert abs(c["spread"] - max(spreads)) < 1e-12, (c, spreads)
             assert abs(c["fit_needed"] - (c["spread"] + d["rule"]["per_parameter"] * c["new_numbers"])) < 1e-12, c
+            # the held-out refits' own seed ranges enter the held-out need
+            assert len(c["held_out_seeds"]) == h, c
+            need = max(c["spread"], rng(r["control"]["held_out_seeds"]), rng(c["held_out_seeds"]))
+            assert abs(c["held_out_needed"] - need) < 1e-12, (c, need)
             assert abs(c["fit_improvement"] - (r["control"]["fit"] - c["fit"])) < 1e-12, c
             assert c["passed"] == (c["fit_improvement"] > c["fit_needed"] and c["held_out_improvement"] > c["held_out_needed"]), c
     if truth:
@@ -72,6 +79,8 @@ printf 'format = "kanegen.mechanism/1"\ndescription = "d"\nsignature = "s"\nadds
 expect_refused bad3 'mechanisms = ["lib"]\n' "half/mechanism.toml: mechanism 'half' has no model.toml"
 expect_refused bad4 'mechanisms = ["."]\ncandidate_seeds = 3\n' \
   "bad4.toml:5:1: diagnosis: candidate_seeds must be a whole number from 1 to the 2 seeds"
+expect_refused bad6 'mechanisms = ["."]\nheld_out_seeds = 0\n' \
+  "bad6.toml:5:1: diagnosis: held_out_seeds must be a whole number from 1 to the 2 seeds"
 expect_refused bad5 'mechanisms = ["."]\n\n[screening]\nbudget = 10\nleaders = 0\n' \
   "bad5.toml:8:1: diagnosis.screening: leaders must be a whole number >= 1"
 # the lab files of the null case's first trial against the recording written directly
