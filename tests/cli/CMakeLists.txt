@@ -50,6 +50,11 @@ add_test(NAME cli.simulate_solves_dependent_coordinates
 set_tests_properties(cli.simulate_solves_dependent_coordinates PROPERTIES ENVIRONMENT "KANEGEN_CACHE_DIR=${CMAKE_BINARY_DIR}/model-cache")
 
 # the drop-jump library's series elastic component: its overlay is the series-elastic formulation
+# a scenario overlay removing included generators: the run of the base with them silenced
+add_test(NAME cli.scenario_removes_generators
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/remove_generators_test.sh $<TARGET_FILE:kanegen> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/remove_generators)
+set_tests_properties(cli.scenario_removes_generators PROPERTIES ENVIRONMENT "KANEGEN_CACHE_DIR=${CMAKE_BINARY_DIR}/model-cache")
+
 add_test(NAME cli.mechanism_series_elastic
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mechanism_sec_test.sh $<TARGET_FILE:kanegen> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/mechanism_sec)
 set_tests_properties(cli.mechanism_series_elastic PROPERTIES ENVIRONMENT "KANEGEN_CACHE_DIR=${CMAKE_BINARY_DIR}/model-cache")

@@ -122,6 +122,35 @@ contact = ["heel"]
   EXPECT_EQ(error_of(bad), bad + ":4:12: remove.contact: no included entry 'heel'");
 }
 
+TEST(ScenarioFile, RemoveDropsAnIncludedSubtable) {
+  Files f("remove_table");
+  f.write("base.toml", kBase);
+  f.write("hip.toml", "format = \"kanegen.scenario/1\"\n[activation.hip]\nt = [0.0, 0.2]\na = [0.2, 0.4]\n");
+  const std::string top = f.write("top.toml", R"(format = "kanegen.scenario/1"
+include = ["base.toml", "hip.toml"]
+[remove]
+activation = ["knee", "hip"]
+
+[activation.knee]
+a0 = 0.1
+)");
+  // the tabulated activation removed and given again in another form, in the same file
+  const ScenarioFile s = ScenarioFile::load(top);
+  const Value* a = s.root().get("activation");
+  ASSERT_NE(a, nullptr);
+  ASSERT_NE(a->get("knee"), nullptr);
+  EXPECT_EQ(a->get("knee")->get("t"), nullptr);
+  ASSERT_NE(a->get("knee")->get("a0"), nullptr);
+  EXPECT_EQ(a->fields.size(), 1u);
+  const std::string bad = f.write("bad.toml", R"(format = "kanegen.scenario/1"
+include = ["base.toml"]
+[remove]
+ground = ["clamp_smoothing_N"]
+)");
+  // a number is not an entry: only subtables and named array entries are removed
+  EXPECT_EQ(error_of(bad), bad + ":4:11: remove.ground: no included entry 'clamp_smoothing_N'");
+}
+
 TEST(ScenarioFile, SetChangesAnyValueByItsDottedName) {
   Files f("set");
   const std::string p = f.write("s.toml", kBase);
