@@ -97,7 +97,12 @@ LoadedMatch load_match_and_model(const std::string& path, const std::vector<std:
 // rank 0 (or the only process): the optimiser, its progress and the output folder
 double optimise_and_write(const MatchOptions& o, fit::IslandRunner& runner) {
   LoadedMatch m = load_match_and_model(o.match, o.sets, o.match_sets);
-  fit::OptimiserSpec os = m.objective->spec().optimiser;
+  const fit::MatchSpec& spec = m.objective->spec();
+  if (spec.parameters.empty())
+    throw simulate::ScenarioError(fmt::format("{}: no [[parameter]] is left to vary (all removed; kanegen score scores "
+                                              "a match without a search)",
+                                              spec.tree.root().get("parameter")->at.str()));
+  fit::OptimiserSpec os = spec.optimiser;
   if (o.budget > 0) os.budget = o.budget;
   if (o.seed >= 0) os.seed = static_cast<unsigned>(o.seed);
   if (o.islands > 0) os.islands = static_cast<unsigned>(o.islands);

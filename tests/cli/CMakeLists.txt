@@ -55,6 +55,11 @@ add_test(NAME cli.scenario_removes_generators
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/remove_generators_test.sh $<TARGET_FILE:kanegen> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/remove_generators)
 set_tests_properties(cli.scenario_removes_generators PROPERTIES ENVIRONMENT "KANEGEN_CACHE_DIR=${CMAKE_BINARY_DIR}/model-cache")
 
+# the MTP joint mechanism over the rigid-foot base: the pin base again
+add_test(NAME cli.mechanism_mtp_joint
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mechanism_mtp_test.sh $<TARGET_FILE:kanegen> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/mechanism_mtp)
+set_tests_properties(cli.mechanism_mtp_joint PROPERTIES ENVIRONMENT "KANEGEN_CACHE_DIR=${CMAKE_BINARY_DIR}/model-cache")
+
 add_test(NAME cli.mechanism_series_elastic
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mechanism_sec_test.sh $<TARGET_FILE:kanegen> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/mechanism_sec)
 set_tests_properties(cli.mechanism_series_elastic PROPERTIES ENVIRONMENT "KANEGEN_CACHE_DIR=${CMAKE_BINARY_DIR}/model-cache")

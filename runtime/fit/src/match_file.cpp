@@ -197,7 +197,6 @@ MatchSpec load_match(const std::string& path, const std::vector<std::string>& ma
   simulate::ScenarioFile scenario = simulate::ScenarioFile::load(m.scenario);
   for (const std::string& a : m.sets) scenario.set(a);
   parameters(root.need("parameter"), scenario, m.parameters);
-  if (m.parameters.empty()) fail(root.need("parameter").at, "no [[parameter]] is left to vary (all removed; kanegen score scores a match without a search)");
   m.score = root.need("score");
   m.optimiser = root.has("optimiser") ? optimiser(root.table("optimiser")) : OptimiserSpec{};
   return m;

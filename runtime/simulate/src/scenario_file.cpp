@@ -119,23 +119,30 @@ void strip_replace(Value& v) {
 }
 
 // [remove] kind = ["name", ...]: drop named entries of the arrays merged so far
-// [remove]: per top-level key, the names of included entries to drop: the named entries of an
-// array of tables ([[contact]] name = ...), or the subtables of a table ([activation.<name>])
-void apply_remove(Value& root, const Value& remove) {
+// [remove]: per key, the names of included entries to drop: the named entries of an array of
+// tables ([[contact]] name = ...), or the keys of a table (a subtable [activation.<name>], a
+// value); a table of such lists reaches into the table of that name (remove.initial.clearance)
+void apply_remove(Value& root, const Value& remove, const std::string& prefix = "remove") {
   if (!remove.is_table()) fail(remove.at, "[remove] must be a table of name lists");
   for (const auto& [kind, names] : remove.fields) {
     Value* in = root.get(kind);
-    if (!names.is_array()) fail(names.at, fmt::format("remove.{} must be a list of names", kind));
+    const std::string where = prefix + "." + kind;
+    if (names.is_table()) {
+      if (!in || !in->is_table()) fail(names.at, fmt::format("{}: no included table '{}'", where, kind));
+      apply_remove(*in, names, where);
+      continue;
+    }
+    if (!names.is_array()) fail(names.at, fmt::format("{} must be a list of names", where));
     for (const Value& n : names.items) {
       if (n.kind != Value::Kind::string) fail(n.at, "a name to remove must be a string");
       auto entry = [&](const Value& e) { return e.entry_name() == n.string; };
-      auto subtable = [&](const auto& kv) { return kv.first == n.string && kv.second.is_table(); };
+      auto key = [&](const auto& kv) { return kv.first == n.string; };
       if (in && in->is_array() && std::any_of(in->items.begin(), in->items.end(), entry))
         in->items.erase(std::remove_if(in->items.begin(), in->items.end(), entry), in->items.end());
-      else if (in && in->is_table() && std::any_of(in->fields.begin(), in->fields.end(), subtable))
-        in->fields.erase(std::remove_if(in->fields.begin(), in->fields.end(), subtable), in->fields.end());
+      else if (in && in->is_table() && std::any_of(in->fields.begin(), in->fields.end(), key))
+        in->fields.erase(std::remove_if(in->fields.begin(), in->fields.end(), key), in->fields.end());
       else
-        fail(n.at, fmt::format("remove.{}: no included entry '{}'", kind, n.string));
+        fail(n.at, fmt::format("{}: no included entry '{}'", where, n.string));
     }
   }
 }

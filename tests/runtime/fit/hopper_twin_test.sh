@@ -2,7 +2,8 @@
 # The hopper twin experiment as a test (examples/match/hopper_twin): the match brings the score from
 # 4 % to below 1 % and recovers the hidden numbers within tolerances; the same match killed with
 # SIGKILL after a few rounds and resumed ends with exactly the uninterrupted result; so does a run
-# with the same seed and islands (thread timing does not enter).
+# with the same seed and islands (thread timing does not enter); a match with nothing left to vary
+# is refused at its file:line:col.
 #   hopper_twin_test.sh KANEGEN SOURCE_DIR WORK_DIR
 set -euo pipefail
 kanegen=$1 src=$2 work=$3
@@ -47,3 +48,14 @@ for name, other in (("killed and resumed", b), ("run again", c)):
     assert other["simulations"] == a["simulations"], f"{name}: {other['simulations']} simulations"
 print(f"killed after {sys.argv[4]} rounds and resumed: the same best ({a['fitted_mean']}) and values; so is a second run")
 PY
+# a match with nothing left to vary is refused at its parameter list, not by the optimiser
+python3 - "$twin/match.toml" "$work/nothing.toml" <<'PY'
+import json, sys, tomllib
+names = [p["name"] for p in tomllib.load(open(sys.argv[1], "rb"))["parameter"]]
+open(sys.argv[2], "w").write(f'format = "kanegen.match/1"\ninclude = ["{sys.argv[1]}"]\n\n[remove]\nparameter = {json.dumps(names)}\n')
+PY
+if "$kanegen" match "$work/nothing.toml" --match-set "trial.twin.recording=$work/a/recording" -o "$work/nothing" 2> "$work/nothing.log"; then
+  echo "a match with nothing to vary was run"; exit 1
+fi
+grep -q "\.toml:[0-9]*:[0-9]*: no \[\[parameter\]\] is left to vary" "$work/nothing.log" || { cat "$work/nothing.log"; exit 1; }
+echo "a match with nothing to vary: $(cat "$work/nothing.log")"

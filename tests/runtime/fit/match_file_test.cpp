@@ -75,13 +75,16 @@ TEST(MatchFile, AnIncludeRemovesTrialsAndParametersByName) {
   EXPECT_EQ(m.optimiser.start_spread, 0.02);
 }
 
-TEST(MatchFile, AMatchWithNothingToVaryIsAnError) {
+// a match whose parameters are all removed is read (the diagnosis scores such a match once;
+// kanegen match refuses it at the location of its parameter list)
+TEST(MatchFile, AMatchWithNothingToVaryIsRead) {
   const std::string base = write("base.toml", match_text(""));
-  const std::string e = error_of("none.toml", "format = \"kanegen.match/1\"\ninclude = [\"" + base + "\"]\n"
+  const MatchSpec m = load_match(write("none.toml", "format = \"kanegen.match/1\"\ninclude = [\"" + base + "\"]\n"
       "[remove]\nparameter = [\"activation.knee_extensor.a[12]\",\n"
-      "  \"contact_group.forefoot.k1\", \"initial.com_velocity.y\"]\n");
-  EXPECT_NE(e.find("no [[parameter]] is left to vary"), std::string::npos) << e;
-  EXPECT_NE(e.find("kanegen_match_file_test_"), std::string::npos) << "not located: " << e;
+      "  \"contact_group.forefoot.k1\", \"initial.com_velocity.y\"]\n"));
+  EXPECT_TRUE(m.parameters.empty());
+  ASSERT_NE(m.tree.root().get("parameter"), nullptr);
+  EXPECT_NE(m.tree.root().get("parameter")->at.file.find("kanegen_match_file_test_"), std::string::npos);
 }
 
 // each mistake at its line (what match_text appends starts at line 28, its first key at 29)

@@ -122,7 +122,7 @@ contact = ["heel"]
   EXPECT_EQ(error_of(bad), bad + ":4:12: remove.contact: no included entry 'heel'");
 }
 
-TEST(ScenarioFile, RemoveDropsAnIncludedSubtable) {
+TEST(ScenarioFile, RemoveDropsAnIncludedSubtableOrKey) {
   Files f("remove_table");
   f.write("base.toml", kBase);
   f.write("hip.toml", "format = \"kanegen.scenario/1\"\n[activation.hip]\nt = [0.0, 0.2]\na = [0.2, 0.4]\n");
@@ -142,13 +142,57 @@ a0 = 0.1
   EXPECT_EQ(a->get("knee")->get("t"), nullptr);
   ASSERT_NE(a->get("knee")->get("a0"), nullptr);
   EXPECT_EQ(a->fields.size(), 1u);
-  const std::string bad = f.write("bad.toml", R"(format = "kanegen.scenario/1"
+  // a single key too
+  const std::string key = f.write("key.toml", R"(format = "kanegen.scenario/1"
 include = ["base.toml"]
 [remove]
 ground = ["clamp_smoothing_N"]
 )");
-  // a number is not an entry: only subtables and named array entries are removed
-  EXPECT_EQ(error_of(bad), bad + ":4:11: remove.ground: no included entry 'clamp_smoothing_N'");
+  const ScenarioFile k = ScenarioFile::load(key);
+  EXPECT_EQ(k.root().get("ground")->get("clamp_smoothing_N"), nullptr);
+  EXPECT_NE(k.root().get("ground")->get("damping"), nullptr);
+  const std::string bad = f.write("bad.toml", R"(format = "kanegen.scenario/1"
+include = ["base.toml"]
+[remove]
+ground = ["clamp"]
+)");
+  EXPECT_EQ(error_of(bad), bad + ":4:11: remove.ground: no included entry 'clamp'");
+}
+
+TEST(ScenarioFile, RemoveReachesIntoATable) {
+  Files f("remove_nested");
+  f.write("base.toml", R"(format = "kanegen.scenario/1"
+[initial]
+hip = 0.1
+[[initial.clearance]]
+name = "toe"
+height_m = 0.003
+[[initial.clearance]]
+name = "heel"
+height_m = 0.01
+)");
+  const std::string top = f.write("top.toml", R"(format = "kanegen.scenario/1"
+include = ["base.toml"]
+[remove]
+initial.clearance = ["toe"]
+)");
+  const ScenarioFile s = ScenarioFile::load(top);
+  const Value* c = s.root().get("initial")->get("clearance");
+  ASSERT_EQ(c->items.size(), 1u);
+  EXPECT_EQ(c->items[0].entry_name(), "heel");
+  const std::string bad = f.write("bad.toml", R"(format = "kanegen.scenario/1"
+include = ["base.toml"]
+[remove]
+initial.clearance = ["ankle"]
+events.x = ["y"]
+)");
+  EXPECT_EQ(error_of(bad), bad + ":4:22: remove.initial.clearance: no included entry 'ankle'");
+  const std::string bad2 = f.write("bad2.toml", R"(format = "kanegen.scenario/1"
+include = ["base.toml"]
+[remove]
+events.x = ["y"]
+)");
+  EXPECT_NE(error_of(bad2).find("remove.events: no included table 'events'"), std::string::npos) << error_of(bad2);
 }
 
 TEST(ScenarioFile, SetChangesAnyValueByItsDottedName) {
