@@ -108,8 +108,7 @@ class Diagnosis {
     const std::string from = state_.assessed.fitted.out + "/best.toml";
     std::vector<Fit> fits;
     for (std::size_t k = 0; k < d_.candidate_seeds; ++k) {
-      const std::string out = k == 0 ? dir + "/fit" : fmt::format("{}/fit_seed_{}", dir, d_.seeds[k]);
-      fits.push_back(fit(runner_, match, out, d_.fit_budget, d_.seeds[k], quiet_, from));
+      fits.push_back(fit(runner_, match, seed_fit_dir(dir, d_, k), d_.fit_budget, d_.seeds[k], quiet_, from));
     }
     const auto best = std::min_element(fits.begin(), fits.end(), [](const Fit& a, const Fit& b) { return a.score < b.score; });
     Assessed a = assess(runner_, *best, d_, dir, quiet_);

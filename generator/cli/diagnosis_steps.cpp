@@ -162,6 +162,10 @@ double Assessed::held_out_mean() const {
   return held_out.empty() ? 0.0 : s / held_out.size();
 }
 
+std::string seed_fit_dir(const std::string& dir, const DiagnosisSpec& d, std::size_t k) {
+  return k == 0 ? dir + "/fit" : fmt::format("{}/fit_seed_{}", dir, d.seeds[k]);
+}
+
 Assessed assess(fit::IslandRunner& runner, const Fit& f, const DiagnosisSpec& d, const std::string& dir, bool quiet) {
   Assessed a{f, {}, 0, {}, 0, {}};
   const fit::MatchSpec m = fit::load_match(f.match);
@@ -171,8 +175,7 @@ Assessed assess(fit::IslandRunner& runner, const Fit& f, const DiagnosisSpec& d,
     const std::string hd = dir + "/held_out_" + t.name;
     const std::string file = write_held_out_match(f, m, t, d.trial_specific, hd);
     for (std::size_t k = 0; k < d.held_out_seeds; ++k) {
-      const std::string out = k == 0 ? hd + "/fit" : fmt::format("{}/fit_seed_{}", hd, d.seeds[k]);
-      const Fit h = fit(runner, file, out, d.held_out_budget, d.seeds[k], quiet, f.out + "/best.toml");
+      const Fit h = fit(runner, file, seed_fit_dir(hd, d, k), d.held_out_budget, d.seeds[k], quiet, f.out + "/best.toml");
       a.held_out[t.name] = k == 0 ? h.score : std::min(a.held_out[t.name], h.score);
       a.held_out_simulations += h.simulations;
       sums[k] += h.score;

@@ -51,6 +51,9 @@ struct Assessed {
   double held_out_seed_range() const;  // of held_out_seed_means
 };
 
+// the folder of a step's fit with the k-th seed: dir/fit for the first, dir/fit_seed_S after
+std::string seed_fit_dir(const std::string& dir, const DiagnosisSpec& d, std::size_t k);
+
 // the fit f with each held-out trial of its match refitted with each of the first held_out_seeds
 // seeds (dir/held_out_<trial>/fit, fit_seed_S), the best refit the trial's score
 Assessed assess(fit::IslandRunner& runner, const Fit& f, const DiagnosisSpec& d, const std::string& dir, bool quiet);
