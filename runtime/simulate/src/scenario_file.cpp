@@ -118,7 +118,6 @@ void strip_replace(Value& v) {
                    e.fields.end());
 }
 
-// [remove] kind = ["name", ...]: drop named entries of the arrays merged so far
 // [remove]: per key, the names of included entries to drop: the named entries of an array of
 // tables ([[contact]] name = ...), or the keys of a table (a subtable [activation.<name>], a
 // value); a table of such lists reaches into the table of that name (remove.initial.clearance)
