@@ -166,15 +166,6 @@ class Diagnosis {
     return out;
   }
 
-  // a screening fit; a mechanism with no new numbers is scored at the base's fit (one simulation)
-  Fit screening_fit(const std::string& match, const std::string& out) {
-    if (fit::load_match(match).parameters.empty()) {
-      const LoadedMatch m = load_match_and_model(match, {}, {});
-      return {match, out, m.objective->fitness({}), 1};
-    }
-    return fit(runner_, match, out, d_.screening_budget, d_.seeds.front(), quiet_, state_.assessed.fitted.out + "/best.toml");
-  }
-
   // with screening, each mechanism fitted with only its new numbers varied, from the base's fit;
   // the leaders by that fit returned (best first), the others recorded in `r` as screened out
   std::vector<const Mechanism*> screened(std::vector<const Mechanism*> mechs, unsigned round, const std::string& base_name,
@@ -185,7 +176,8 @@ class Diagnosis {
       const std::string dir = fmt::format("{}/round_{}/{}", out_, round, mech->name);
       const std::string match = write_screening(write_candidate(state_, base_name, *mech, dir), state_.assessed.fitted.match,
                                                 dir + "/screening");
-      const Fit f = screening_fit(match, dir + "/screening/fit");
+      const Fit f = fit(runner_, match, dir + "/screening/fit", d_.screening_budget, d_.seeds.front(), quiet_,
+                        state_.assessed.fitted.out + "/best.toml");
       simulations_ += f.simulations;
       gain[mech] = state_.assessed.fitted.score - f.score;
       screening_[mech->name] = {{"fit", f.score}, {"improvement", gain[mech]}, {"files", dir + "/screening"}};

@@ -126,6 +126,12 @@ Json read_json(const std::string& path) {
 
 Fit fit(fit::IslandRunner& runner, const std::string& match, const std::string& out, long budget, unsigned seed,
         bool quiet, const std::string& base_best) {
+  // nothing to vary (a mechanism with no new numbers, screened): scored once at its start, as
+  // kanegen match refuses such a match
+  if (fit::load_match(match).parameters.empty()) {
+    const LoadedMatch m = load_match_and_model(match, {}, {});
+    return {match, out, m.objective->fitness({}), 1};
+  }
   std::error_code ec;
   if (fs::exists(out + "/score.json") && stale(out + "/score.json", match, base_best)) fs::remove_all(out, ec);
   if (!fs::exists(out + "/score.json")) {

@@ -33,7 +33,8 @@ struct Fit {
 };
 
 // run `match` into `out` unless its score.json is there and not stale (then read back); a stale
-// result is removed with its checkpoint. base_best: the best.toml of the fit this one starts from
+// result is removed with its checkpoint. base_best: the best.toml of the fit this one starts from.
+// A match with nothing to vary is scored once at its start (1 simulation, nothing written)
 Fit fit(fit::IslandRunner& runner, const std::string& match, const std::string& out, long budget, unsigned seed,
         bool quiet, const std::string& base_best = "");
 
