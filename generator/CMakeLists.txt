@@ -34,13 +34,13 @@ target_link_libraries(kanegen_generator PUBLIC PkgConfig::GINAC fmt::fmt kanegen
 
 # generate + compile + load a model file at run time (CLI, tests, benchmarks)
 set(KANEGEN_JIT_CXX "${CMAKE_CXX_COMPILER}" CACHE STRING "compiler kanegen uses to build models at run time")
-add_library(kanegen_jit cli/jit.cpp)
+add_library(kanegen_jit cli/jit.cpp cli/model_record.cpp)
 add_library(kanegen::jit ALIAS kanegen_jit)
 target_include_directories(kanegen_jit PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 target_compile_definitions(kanegen_jit PRIVATE
   KANEGEN_JIT_CXX="${KANEGEN_JIT_CXX}"
   KANEGEN_RUNTIME_INCLUDE_DIR="${PROJECT_SOURCE_DIR}/runtime/include")
-target_link_libraries(kanegen_jit PUBLIC kanegen::generator kanegen::runtime)
+target_link_libraries(kanegen_jit PUBLIC kanegen::generator kanegen::runtime PRIVATE nlohmann_json::nlohmann_json)
 
 # the kanegen command
 add_executable(kanegen

@@ -38,11 +38,11 @@ void add_simulate_command(CLI::App& app) {
                   "name=FILE.csv[:column]: an input over time, linear between the file's rows (time in its first "
                   "column), its first and last values held outside them")->take_all();
   cmd->callback([o]() {
-    RunnableModel rm = load_runnable_model(o->model);
+    RunnableModel rm = load_runnable_model(o->model, Equations::needed);  // its constraints solve the initial state
     const Model& m = *rm.model;
     State s(m);
     for (const auto& a : o->sets) set_by_name(m, s, a);
-    solve_dependent_coordinates(rm.generated, s);
+    solve_dependent_coordinates(*rm.generated, s);
     std::vector<std::pair<int, signal::LinearSeries>> series;
     for (const auto& a : o->inputs) {
       series.push_back(input_series(m, a));
