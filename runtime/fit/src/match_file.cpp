@@ -74,10 +74,14 @@ ScalarSpec scalar(const std::string& name, const Value& v) {
     return s;
   }
   Table t(v, fmt::format("scalars.{}", name));
-  t.only({"from_event", "to_event"});
+  t.only({"from_event", "to_event", "measure"});
   s.from_events = true;
   s.event_from = t.string("from_event");
   s.event_to = t.string("to_event");
+  const std::string measure = t.string_or("measure", "duration");
+  if (measure != "duration" && measure != "flight_height")
+    t.error("measure", fmt::format("measure '{}': \"duration\" (s) or \"flight_height\" (m, g T^2 / 8)", measure));
+  s.flight_height = measure == "flight_height";
   return s;
 }
 

@@ -8,10 +8,17 @@
 
 #include <fmt/format.h>
 
+#include "kanegen/data/jump_height.h"
 #include "kanegen/data/recording_io.h"
 #include "kanegen/fit/score_file.h"
 
 namespace kanegen::fit {
+double recorded_scalar(const ScalarSpec& s, const data::Recording& recording) {
+  if (!s.from_events) return s.value;
+  const double between = recording.event(s.event_to) - recording.event(s.event_from);
+  return s.flight_height ? data::jump_height_from_flight_time(between) : between;
+}
+
 namespace {
 
 // value of a parameter from its search coordinate, and back
@@ -45,8 +52,7 @@ TrialData load_recorded(const TrialSpec& t, const MatchSpec& m) {
     d.t_end = std::min(d.t_end, d.splines.back()->t_last());
   }
   if (!m.time_end_event.empty()) d.t_end = std::min(d.t_end, d.recording.event(m.time_end_event));
-  for (const ScalarSpec& s : m.scalars)
-    d.scalars[s.name] = s.from_events ? d.recording.event(s.event_to) - d.recording.event(s.event_from) : s.value;
+  for (const ScalarSpec& s : m.scalars) d.scalars[s.name] = recorded_scalar(s, d.recording);
   return d;
 }
 

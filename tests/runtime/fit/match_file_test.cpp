@@ -9,6 +9,7 @@
 #include <string>
 
 #include "kanegen/fit/match_file.h"
+#include "kanegen/fit/objective.h"
 
 namespace kanegen::fit {
 namespace {
@@ -100,11 +101,28 @@ TEST(MatchFile, MistakesAreLocated) {
       {"[optimiser]\nstart_spread = 0.1\n", ":29:1: match.optimiser: start_spread needs first_population = \"around_start\""},
       {"[optimiser]\npopulation = 3\n", ":29:1: match.optimiser: 'population' must be a whole number >= 5"},
       {"[[parameter]]\nname = \"activation.nothing.*\"\nlower = 0\nupper = 1\n", ":29:1: no number of the scenario matches 'activation.nothing.*'"},
+      {"[scalars]\nh = { from_event = \"a\", to_event = \"b\", measure = \"height\" }\n",
+       ":29:41: scalars.h: measure 'height': \"duration\" (s) or \"flight_height\" (m, g T^2 / 8)"},
   };
   for (const auto& c : cases) {
     const std::string e = error_of("bad.toml", match_text(c.extra));
     EXPECT_NE(e.find(c.expected), std::string::npos) << "got: " << e << "\nexpected: " << c.expected;
   }
+}
+
+// a recorded scalar from two events: the time between them, or the height of a flight that long
+// (g T^2 / 8, T = 0.6 s: 0.44145 m at g = 9.81)
+TEST(MatchFile, ScalarsFromEventsAreATimeOrAFlightsHeight) {
+  const MatchSpec m = load_match(write("scalars.toml", match_text(
+      "[scalars]\ncontact = { from_event = \"touchdown\", to_event = \"takeoff\" }\n"
+      "jump = { from_event = \"takeoff\", to_event = \"landing\", measure = \"flight_height\" }\nfixed = 0.3\n")));
+  data::Recording r;
+  r.events = {{"touchdown", 1.25}, {"takeoff", 1.5}, {"landing", 2.1}};
+  std::map<std::string, double> value;
+  for (const ScalarSpec& s : m.scalars) value[s.name] = recorded_scalar(s, r);
+  EXPECT_NEAR(value.at("contact"), 0.25, 1e-15);
+  EXPECT_NEAR(value.at("jump"), 9.81 * 0.6 * 0.6 / 8, 1e-15);
+  EXPECT_EQ(value.at("fixed"), 0.3);
 }
 
 }  // namespace

@@ -30,10 +30,12 @@ struct ChannelSpec {
   double scale = 1, offset = 0;
 };
 
-// a recorded scalar: a number, or the time between two events of the recording
+// a recorded scalar: a number, or from two events of the recording: the time between them, or
+// the height of a flight between them (g T^2 / 8)
 struct ScalarSpec {
   std::string name;       // the score's name (e.g. contact_time_s)
   bool from_events = false;
+  bool flight_height = false;  // g T^2 / 8 of the time T between the events, else T
   double value = 0;
   std::string event_from, event_to;
 };

@@ -22,6 +22,9 @@
 namespace kanegen::fit {
 
 // a trial's recording, ready to compare: splines of its compared channels, its scalars
+// a recorded scalar's value for one trial's recording (its events, when the scalar reads them)
+double recorded_scalar(const ScalarSpec& s, const data::Recording& recording);
+
 struct TrialData {
   TrialSpec spec;
   data::Recording recording;
