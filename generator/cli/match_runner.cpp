@@ -40,6 +40,23 @@ std::string largest_components(const fit::Objective& o, const std::vector<double
 }  // namespace
 
 #ifdef KANEGEN_WITH_MPI
+namespace {
+
+// rank 0, its outputs written: with a rank that never said goodbye (dead, or alive but hung)
+// MPI_Finalize and mpirun would wait for it, so the job is ended by MPI_Abort, with exit code 0
+void end_without(const std::vector<int>& silent) {
+  if (silent.empty()) return;
+  std::string ranks;
+  for (int r : silent) ranks += fmt::format("{}{}", ranks.empty() ? "" : ", ", r);
+  std::fprintf(stderr, "kanegen: rank%s %s did not end; the outputs are written, and the job is ended with "
+               "MPI_Abort (exit code 0)\n", silent.size() > 1 ? "s" : "", ranks.c_str());
+  std::fflush(stdout);
+  std::fflush(stderr);
+  MPI_Abort(MPI_COMM_WORLD, 0);
+}
+
+}  // namespace
+
 void run_on_mpi_ranks(double silence_s, const std::function<void(fit::IslandRunner&)>& rank0,
                       const std::function<void(std::vector<LoadedMatch>& keep)>& worker_setup) {
   // No barrier at the start of MPI_Finalize (OpenMPI): with a process dead, OpenMPI 4.1's barrier
@@ -59,7 +76,7 @@ void run_on_mpi_ranks(double silence_s, const std::function<void(fit::IslandRunn
     } else {
       auto runner = fit::mpi_runner(silence_s);
       rank0(*runner);
-      runner->stop_workers();
+      end_without(runner->stop_workers());
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "kanegen (rank %d): %s\n", rank, e.what());

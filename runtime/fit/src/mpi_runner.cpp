@@ -191,12 +191,13 @@ class Round {
 // only slow may still be evolving its island: it says so every second, and its result is received
 // (and dropped) here, else its send would wait for ever and the job never end. A worker that finds
 // a stop waiting before it sends a result says goodbye instead.
-void stop_ranks(Ranks& ranks, double silence_s) {
+std::vector<int> stop_ranks(Ranks& ranks, double silence_s) {
   MPI_Comm_set_errhandler(MPI_COMM_WORLD, MPI_ERRORS_RETURN);  // a send to a dead rank fails, not the job
   std::vector<char> waiting(ranks.dead.size(), 1);
   waiting[0] = 0;
   for (std::size_t r = 1; r < waiting.size(); ++r) send_text("", static_cast<int>(r), kStop);
   std::fill(ranks.heard.begin(), ranks.heard.end(), Clock::now());
+  std::vector<int> silent;
   for (;;) {
     int flag = 0;
     MPI_Status st;
@@ -210,10 +211,13 @@ void stop_ranks(Ranks& ranks, double silence_s) {
     const auto now = Clock::now();
     bool any = false;
     for (std::size_t r = 1; r < waiting.size(); ++r) {
-      if (waiting[r] && std::chrono::duration<double>(now - ranks.heard[r]).count() > silence_s) waiting[r] = 0;
+      if (waiting[r] && std::chrono::duration<double>(now - ranks.heard[r]).count() > silence_s) {
+        waiting[r] = 0;
+        silent.push_back(static_cast<int>(r));
+      }
       any = any || waiting[r];
     }
-    if (!any) return;
+    if (!any) return silent;
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
 }
@@ -227,7 +231,7 @@ class MpiRunner : public MpiIslandRunner {
     return Round(islands, generations, ranks_, silence_).run();
   }
 
-  void stop_workers() override { stop_ranks(ranks_, silence_); }
+  std::vector<int> stop_workers() override { return stop_ranks(ranks_, silence_); }
 
  private:
   double silence_;

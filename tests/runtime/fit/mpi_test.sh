@@ -4,7 +4,8 @@
 # the failure is reported, the island done by another rank, and the result is still the same. The
 # same when a worker process dies (SIGKILL) on its first island, under mpirun --enable-recovery:
 # on 3 ranks the other worker does its work, on 2 ranks rank 0 does it; and when a worker stalls,
-# silent, long enough to be taken for dead and then comes back: the job still ends, same result.
+# silent, long enough to be taken for dead and then comes back, or for good (hung): the job still
+# ends, same result.
 # Each run has its own time limit; a run that does not end is named, with what it printed. A machine
 # whose OpenMPI does not survive a dead process (the probe) skips the dying and stalling cases (77).
 #   mpi_test.sh KANEGEN SOURCE_DIR WORK_DIR RECOVERY_PROBE
@@ -64,5 +65,9 @@ for n in 3 2; do
   run stall$n 120 env KANEGEN_MPI_STALL_ONCE=1:4 mpirun --enable-recovery -n $n --oversubscribe -x KANEGEN_MPI_STALL_ONCE \
     "$kanegen" "${match[@]}" -o "$work/stall$n" --mpi --mpi-silence 3
   expect stall$n "rank 1 silent for .* taken for dead"
+  # silent for good (alive, hung): the outputs written, the job is ended all the same
+  run hang$n 120 env KANEGEN_MPI_STALL_ONCE=1:100000 mpirun --enable-recovery -n $n --oversubscribe -x KANEGEN_MPI_STALL_ONCE \
+    "$kanegen" "${match[@]}" -o "$work/hang$n" --mpi --mpi-silence 3
+  expect hang$n "rank 1 did not end; the outputs are written, and the job is ended with MPI_Abort (exit code 0)"
 done
-same_as_threads die3 die2 stall3 stall2
+same_as_threads die3 die2 stall3 stall2 hang3 hang2

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <memory>
+#include <vector>
 
 #include "kanegen/fit/optimiser.h"
 
@@ -19,8 +20,9 @@ namespace kanegen::fit {
 class MpiIslandRunner : public IslandRunner {
  public:
   // tell every worker rank to stop (after the optimiser) and wait until each has said goodbye or,
-  // taken for dead or not, has been silent for longer than the limit
-  virtual void stop_workers() = 0;
+  // taken for dead or not, has been silent for longer than the limit; returns the ranks that did
+  // not say goodbye (dead, or hung: MPI_Finalize would wait for them)
+  virtual std::vector<int> stop_workers() = 0;
 };
 
 // MPI must be initialised. Rank 0 only; with one rank the islands evolve in threads.
