@@ -154,11 +154,7 @@ class Diagnosis {
     std::vector<const Mechanism*> out;
     for (const Mechanism& mech : library_) {
       if (std::count(state_.accepted.begin(), state_.accepted.end(), mech.name)) continue;
-      const bool has = mech.adds_coordinates.empty()
-                           ? base_has_scenario(mech, state_.assessed.fitted.match)
-                           : std::any_of(mech.adds_coordinates.begin(), mech.adds_coordinates.end(),
-                                         [&](const std::string& c) { return base_model.coordinates.count(c) > 0; });
-      if (has)
+      if (base_has(mech, base_model, state_.assessed.fitted.match))
         r["skipped"].push_back({{"mechanism", mech.name}, {"reason", "the base has it"}});
       else
         out.push_back(&mech);
@@ -175,7 +171,7 @@ class Diagnosis {
     for (const Mechanism* mech : mechs) {
       const std::string dir = fmt::format("{}/round_{}/{}", out_, round, mech->name);
       const std::string match = write_screening(write_candidate(state_, base_name, *mech, dir), state_.assessed.fitted.match,
-                                                dir + "/screening");
+                                                mech->couples, dir + "/screening");
       const Fit f = fit(runner_, match, dir + "/screening/fit", d_.screening_budget, d_.seeds.front(), quiet_,
                         state_.assessed.fitted.out + "/best.toml");
       simulations_ += f.simulations;

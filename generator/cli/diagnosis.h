@@ -23,6 +23,12 @@ struct Mechanism {
   // skipped when the base model has any of them; none: when the mechanism's scenario overlay
   // changes only numbers of the base's scenario
   std::vector<std::string> adds_coordinates;
+  // numbers of the base scenario it varies (a capacity the base holds fixed); it is also skipped
+  // only when the base match varies every one of them
+  std::vector<std::string> frees;
+  // the base's varied numbers its screening fit re-tunes with its new ones (patterns); the others
+  // stay at the base's fit
+  std::vector<std::string> couples;
 };
 
 // the acceptance rule, fixed before anything is fitted: a candidate passes when its fit improves

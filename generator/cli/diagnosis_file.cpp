@@ -84,7 +84,7 @@ std::vector<Mechanism> load_mechanisms(const DiagnosisSpec& d) {
       const std::string file = (p / "mechanism.toml").string();
       const simulate::ScenarioFile f = simulate::ScenarioFile::load(file, kMechanismFormat);
       const Table t(f.root(), "mechanism");
-      t.only({"description", "signature", "adds_coordinates"});
+      t.only({"description", "signature", "adds_coordinates", "frees", "couples"});
       Mechanism m;
       m.name = p.filename().string();
       if (m.name == "control")
@@ -93,6 +93,8 @@ std::vector<Mechanism> load_mechanisms(const DiagnosisSpec& d) {
       m.description = t.string("description");
       m.signature = t.string("signature");
       m.adds_coordinates = t.strings("adds_coordinates");
+      if (t.has("frees")) m.frees = t.strings("frees");
+      if (t.has("couples")) m.couples = t.strings("couples");
       for (const char* part : {"model.toml", "scenario.toml", "parameters.toml"})
         if (!fs::exists(p / part)) throw simulate::ScenarioError(fmt::format("{}: mechanism '{}' has no {}", file, m.name, part));
       out.push_back(m);

@@ -4,6 +4,7 @@
 #include <fnmatch.h>
 
 #include <algorithm>
+#include <set>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -210,13 +211,24 @@ std::string write_candidate(const State& s, const std::string& base_name, const 
   return dir + "/match.toml";
 }
 
-std::string write_screening(const std::string& candidate_match, const std::string& base_match, const std::string& dir) {
+std::string write_screening(const std::string& candidate_match, const std::string& base_match,
+                            const std::vector<std::string>& couples, const std::string& dir) {
+  // the coupled numbers of the base by name, with the candidate's bounds for them
+  std::string coupled;
+  const fit::MatchSpec base = fit::load_match(base_match);
+  const std::vector<std::string> base_entries = parameter_entries(base);
+  std::set<std::string> base_names;
+  for (const fit::ParameterSpec& p : base.parameters) base_names.insert(p.name);
+  for (const fit::ParameterSpec& p : fit::load_match(candidate_match).parameters)
+    if (base_names.count(p.name) && matches_any(couples, p.name))
+      coupled += fmt::format("\n[[parameter]]\nname = {}\nlower = {}\nupper = {}\nlog = {}\nper_trial = {}\n",
+                             quoted(p.name), p.lower, p.upper, p.log, p.per_trial);
   fs::create_directories(dir);
   write_step_file(dir + "/match.toml",
-                  fmt::format("# kanegen diagnose: the candidate screened: only its new numbers varied, from the base's fit\n"
-                              "format = \"kanegen.match/1\"\ninclude = {}\n\n[remove]\nparameter = {}\n",
-                              quoted_list({fs::absolute(candidate_match).string()}),
-                              quoted_list(parameter_entries(fit::load_match(base_match)))));
+                  fmt::format("# kanegen diagnose: the candidate screened: only its new numbers varied{}, from the base's fit\n"
+                              "format = \"kanegen.match/1\"\ninclude = {}\n\n[remove]\nparameter = {}\n{}",
+                              coupled.empty() ? "" : " and the base's numbers it couples to",
+                              quoted_list({fs::absolute(candidate_match).string()}), quoted_list(base_entries), coupled));
   return dir + "/match.toml";
 }
 
@@ -236,8 +248,15 @@ ModelFacts model_of(const std::string& match) {
   return {m.model.model->name(), {q.begin(), q.end()}};
 }
 
-bool base_has_scenario(const Mechanism& mech, const std::string& base_match) {
-  const std::string scenario = fs::absolute(fit::load_match(base_match).scenario).string();
+bool base_has(const Mechanism& mech, const ModelFacts& base_model, const std::string& base_match) {
+  const fit::MatchSpec match = fit::load_match(base_match);
+  for (const std::string& n : mech.frees)
+    if (std::none_of(match.parameters.begin(), match.parameters.end(), [&](const auto& p) { return p.name == n; }))
+      return false;
+  if (!mech.adds_coordinates.empty())
+    return std::any_of(mech.adds_coordinates.begin(), mech.adds_coordinates.end(),
+                       [&](const std::string& c) { return base_model.coordinates.count(c) > 0; });
+  const std::string scenario = fs::absolute(match.scenario).string();
   const simulate::ScenarioFile base = simulate::ScenarioFile::load(scenario);
   const simulate::ScenarioFile over = simulate::ScenarioFile::parse(
       fmt::format("format = \"{}\"\ninclude = {}\n", simulate::kScenarioFormat,

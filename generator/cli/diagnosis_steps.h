@@ -71,8 +71,10 @@ struct State {
 std::string write_candidate(const State& s, const std::string& base_name, const Mechanism& mech, const std::string& dir);
 
 // a candidate's screening match in dir: its match with only the mechanism's new numbers varied
-// (the base's varied numbers removed: they stay at the base's fit); returns its match file
-std::string write_screening(const std::string& candidate_match, const std::string& base_match, const std::string& dir);
+// and those of the base's varied numbers that match `couples` (the other varied numbers removed:
+// they stay at the base's fit); returns its match file
+std::string write_screening(const std::string& candidate_match, const std::string& base_match,
+                            const std::vector<std::string>& couples, const std::string& dir);
 
 // the control of a round: the base refitted as its candidates are (from its own fit, the same
 // budget and first population) with no mechanism, so that a candidate's gain is the mechanism's,
@@ -86,9 +88,10 @@ struct ModelFacts {
 };
 ModelFacts model_of(const std::string& match);
 
-// a mechanism that adds no coordinate is in the base when its scenario overlay, laid over the
-// base's scenario, changes only numbers (those are the fit's to vary)
-bool base_has_scenario(const Mechanism& mech, const std::string& base_match);
+// the base has the mechanism: the base model has one of the coordinates it adds, or (adding none)
+// its scenario overlay, laid over the base's scenario, changes only numbers (those are the fit's to
+// vary); and the base match varies every number it frees
+bool base_has(const Mechanism& mech, const ModelFacts& base_model, const std::string& base_match);
 
 // the numbers a candidate's match varies beyond its base's
 int new_numbers(const std::string& candidate_match, const std::string& base_match);

@@ -126,4 +126,39 @@ assert a == b, "the MPI diagnosis differs from the threads'"
 print("MPI diagnosis: the same as the threads'")
 PY
 fi
-echo "diagnosis: both cases named right, resumed to the same result; residuals read; bad files located; lab files read"
+# a mechanism that frees a number of the base (the torque generators' strength): a candidate on a
+# base whose match holds the number fixed, its match varying it; skipped on a base that varies it
+st=$work/strength
+mkdir -p "$st"
+cp -r "$null/match.toml" "$null/recordings" "$st/"
+printf 'format = "kanegen.match/1"\ninclude = ["match.toml"]\n\n[[parameter]]\nname = "actuators.bilateral_factor"\nlower = 1\nupper = 3\n' \
+  > "$st/match_varied.toml"
+for m in match match_varied; do
+  printf 'format = "kanegen.diagnosis/1"\nmatch = "%s.toml"\nmechanisms = ["%s/mechanisms/torque_generators"]\ntrial_specific = ["initial.*", "activation.*"]\nseeds = [1, 2]\nmax_rounds = 1\n\n[budget]\nfit = 48\nheld_out = 32\n\n[acceptance]\nper_parameter = 0.05\nmin_spread = 0.01\n' \
+    "$m" "$src" > "$st/$m.diagnosis.toml"
+  "$kanegen" diagnose "$st/$m.diagnosis.toml" -o "$st/$m" --quiet > /dev/null
+done
+python3 - "$st" <<'PY'
+import json, sys, tomllib
+st = sys.argv[1]
+held, varied = (json.load(open(f"{st}/{m}/diagnosis.json"))["rounds"][0] for m in ("match", "match_varied"))
+assert [c["mechanism"] for c in held["candidates"]] == ["strength"] and held["candidates"][0]["new_numbers"] == 1, held
+fitted = tomllib.load(open(f"{st}/match/round_1/strength/fit/best.toml", "rb"))["actuators"]["bilateral_factor"]
+assert 0.5 <= fitted <= 4, fitted   # the fit varies it (the hopper's start: 2)
+assert not varied["candidates"] and varied["skipped"] == [{"mechanism": "strength", "reason": "the base has it"}], varied
+print("strength: a candidate where the base holds its factor, skipped where the base varies it")
+PY
+# screened, the strength's fit re-tunes the base's activation levels it couples to (the base's
+# other varied numbers removed), with the candidate's bounds
+sed 's/^max_rounds = 1$/max_rounds = 1\n\n[screening]\nbudget = 16\nleaders = 1/' "$st/match.diagnosis.toml" > "$st/screened.diagnosis.toml"
+"$kanegen" diagnose "$st/screened.diagnosis.toml" -o "$st/screened" --quiet > /dev/null
+python3 - "$st/screened/round_1/strength/screening/match.toml" <<'PY'
+import sys, tomllib
+m = tomllib.load(open(sys.argv[1], "rb"))
+coupled = sorted(p["name"] for p in m["parameter"])
+assert coupled == ["activation.ankle_plantar_flexor.a0", "activation.hip_extensor.a1", "activation.knee_extensor.a1"], coupled
+removed = m["remove"]["parameter"]
+assert "initial.com_velocity.y" in removed and "contact_group.forefoot.k1" in removed, removed
+print(f"strength screened with {len(coupled)} coupled activation levels")
+PY
+echo "diagnosis: both cases named right, resumed to the same result; residuals read; bad files located; lab files read; a freed number"
