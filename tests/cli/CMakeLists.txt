@@ -7,59 +7,34 @@ target_compile_definitions(kanegen_cli_tests PRIVATE KANEGEN_EXE="$<TARGET_FILE:
 add_dependencies(kanegen_cli_tests kanegen)
 gtest_discover_tests(kanegen_cli_tests PROPERTIES ENVIRONMENT "KANEGEN_CACHE_DIR=${CMAKE_BINARY_DIR}/model-cache")
 
+# a command-line test: SCRIPT KANEGEN SOURCE_DIR WORK_DIR, with the build's model cache (further
+# arguments are test properties)
+function(kanegen_cli_test name script work)
+  add_test(NAME ${name}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/${script} $<TARGET_FILE:kanegen> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/${work})
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "KANEGEN_CACHE_DIR=${CMAKE_BINARY_DIR}/model-cache" ${ARGN})
+endfunction()
+
 # the diagnosis suite's small version (examples/diagnosis): the hidden mechanism named, nothing
 # named in the null case, resumed to the same result
-add_test(NAME examples_diagnosis
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/diagnosis_test.sh $<TARGET_FILE:kanegen> ${PROJECT_SOURCE_DIR}
-    ${CMAKE_CURRENT_BINARY_DIR}/diagnosis)
-set_tests_properties(examples_diagnosis PROPERTIES ENVIRONMENT "KANEGEN_CACHE_DIR=${CMAKE_BINARY_DIR}/model-cache"
-  TIMEOUT 900)
-
-# kanegen cache list / clean
-add_test(NAME cli.cache_list_and_clean
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cache_test.sh $<TARGET_FILE:kanegen> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cache)
-
+kanegen_cli_test(examples_diagnosis diagnosis_test.sh diagnosis TIMEOUT 900)
+# kanegen cache list / clean (the script uses a cache of its own)
+kanegen_cli_test(cli.cache_list_and_clean cache_test.sh cache)
 # a failed simulation names its cause and keeps what it computed
-add_test(NAME cli.failed_simulation_keeps_its_samples
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/failure_test.sh $<TARGET_FILE:kanegen> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/failure)
-set_tests_properties(cli.failed_simulation_keeps_its_samples PROPERTIES ENVIRONMENT "KANEGEN_CACHE_DIR=${CMAKE_BINARY_DIR}/model-cache")
-
+kanegen_cli_test(cli.failed_simulation_keeps_its_samples failure_test.sh failure)
 # kanegen simulate --input: a time-varying input from a CSV column
-add_test(NAME cli.time_varying_input
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/input_test.sh $<TARGET_FILE:kanegen> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/input)
-set_tests_properties(cli.time_varying_input PROPERTIES ENVIRONMENT "KANEGEN_CACHE_DIR=${CMAKE_BINARY_DIR}/model-cache")
-
+kanegen_cli_test(cli.time_varying_input input_test.sh input)
 # kanegen run --opensim: the time series as OpenSim motion files, the same numbers
-add_test(NAME cli.run_writes_opensim_motions
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_opensim_test.sh $<TARGET_FILE:kanegen> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/opensim)
-set_tests_properties(cli.run_writes_opensim_motions PROPERTIES ENVIRONMENT "KANEGEN_CACHE_DIR=${CMAKE_BINARY_DIR}/model-cache")
-
+kanegen_cli_test(cli.run_writes_opensim_motions run_opensim_test.sh opensim)
 # kanegen import-autolev: located errors, --permissive, an import equal to its listing
-add_test(NAME cli.import_autolev
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/import_autolev_test.sh $<TARGET_FILE:kanegen> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/import_autolev)
-set_tests_properties(cli.import_autolev PROPERTIES ENVIRONMENT "KANEGEN_CACHE_DIR=${CMAKE_BINARY_DIR}/model-cache")
-
+kanegen_cli_test(cli.import_autolev import_autolev_test.sh import_autolev)
 # kanegen linearize: a closed form, the output written whole, bad operating points named
-add_test(NAME cli.linearize
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/linearize_test.sh $<TARGET_FILE:kanegen> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/linearize)
-set_tests_properties(cli.linearize PROPERTIES ENVIRONMENT "KANEGEN_CACHE_DIR=${CMAKE_BINARY_DIR}/model-cache")
-
+kanegen_cli_test(cli.linearize linearize_test.sh linearize)
 # kanegen simulate solves a constrained model's dependent coordinates at the values set
-add_test(NAME cli.simulate_solves_dependent_coordinates
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/simulate_constrained_test.sh $<TARGET_FILE:kanegen> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/simulate_constrained)
-set_tests_properties(cli.simulate_solves_dependent_coordinates PROPERTIES ENVIRONMENT "KANEGEN_CACHE_DIR=${CMAKE_BINARY_DIR}/model-cache")
-
+kanegen_cli_test(cli.simulate_solves_dependent_coordinates simulate_constrained_test.sh simulate_constrained)
 # the drop-jump library's series elastic component: its overlay is the series-elastic formulation
+kanegen_cli_test(cli.mechanism_series_elastic mechanism_sec_test.sh mechanism_sec)
 # a scenario overlay removing included generators: the run of the base with them silenced
-add_test(NAME cli.scenario_removes_generators
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/remove_generators_test.sh $<TARGET_FILE:kanegen> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/remove_generators)
-set_tests_properties(cli.scenario_removes_generators PROPERTIES ENVIRONMENT "KANEGEN_CACHE_DIR=${CMAKE_BINARY_DIR}/model-cache")
-
+kanegen_cli_test(cli.scenario_removes_generators remove_generators_test.sh remove_generators)
 # the MTP joint mechanism over the rigid-foot base: the pin base again
-add_test(NAME cli.mechanism_mtp_joint
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mechanism_mtp_test.sh $<TARGET_FILE:kanegen> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/mechanism_mtp)
-set_tests_properties(cli.mechanism_mtp_joint PROPERTIES ENVIRONMENT "KANEGEN_CACHE_DIR=${CMAKE_BINARY_DIR}/model-cache")
-
-add_test(NAME cli.mechanism_series_elastic
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mechanism_sec_test.sh $<TARGET_FILE:kanegen> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/mechanism_sec)
-set_tests_properties(cli.mechanism_series_elastic PROPERTIES ENVIRONMENT "KANEGEN_CACHE_DIR=${CMAKE_BINARY_DIR}/model-cache")
+kanegen_cli_test(cli.mechanism_mtp_joint mechanism_mtp_test.sh mechanism_mtp)
