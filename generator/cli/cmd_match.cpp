@@ -1,4 +1,4 @@
-// kanegen match MATCH.toml -o OUTDIR [--budget N] [--seed S] [--islands K] [--resume] [--quiet]
+// kanegen match MATCH.toml -o OUTDIR [--budget N] [--seed S] [--islands K] [--threads T] [--resume] [--quiet]
 // kanegen score MATCH.toml [--set name=value ...]
 #include <algorithm>
 #include <cstdio>
@@ -26,6 +26,7 @@ void add_match_command(CLI::App& app) {
   cmd->add_option("--budget", o->budget, "simulations (default: the match file's)");
   cmd->add_option("--seed", o->seed, "seed (default: the match file's)");
   cmd->add_option("--islands", o->islands, "islands (default: the match file's)");
+  cmd->add_option("--threads", o->threads, kThreadsHelp);
   cmd->add_flag("--resume", o->resume, "continue from OUTDIR/checkpoint.bin");
   cmd->add_flag("--quiet", o->quiet, "no progress lines");
 #ifdef KANEGEN_WITH_MPI
@@ -47,7 +48,7 @@ void add_match_command(CLI::App& app) {
                                 fit::register_problem(p.name, std::make_shared<fit::Problem>(p));
                               });
 #endif
-    auto runner = fit::thread_runner();
+    auto runner = fit::thread_runner(o->threads);
     optimise_and_write(*o, *runner);
   });
 

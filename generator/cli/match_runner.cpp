@@ -127,8 +127,9 @@ double optimise_and_write(const MatchOptions& o, fit::IslandRunner& runner) {
   const fit::Objective& obj = *m.objective;
   auto report = [&](const fit::RoundReport& r) {
     if (o.quiet) return;
-    fmt::print("round {:4}: {:6} simulations, best {:.4f} ({}), {:.1f} simulations/s, ETA {:.0f} s\n", r.round,
-               r.evaluations, r.best, largest_components(obj, r.best_x), r.evaluations_per_s, r.eta_s);
+    fmt::print("{} {:4}: {:6} simulations, best {:.4f} ({}), {:.1f} simulations/s, ETA {:.0f} s\n",
+               r.polish ? "polish" : "round", r.round, r.evaluations, r.best, largest_components(obj, r.best_x),
+               r.evaluations_per_s, r.eta_s);
     std::fflush(stdout);
   };
   const fit::OptimiserResult r = fit::optimise(obj.problem(), os, o.out + "/checkpoint.bin", o.resume, runner, report);

@@ -28,6 +28,7 @@ struct MatchOptions {
   std::string match, out;
   long budget = 0;                 // > 0: replaces the file's
   long seed = -1, islands = 0;     // >= 0, > 0: replace the file's
+  unsigned threads = 0;            // simulation threads (0: the machine's cores)
   bool resume = false, quiet = false, mpi = false;
   double mpi_silence_s = 60;       // a worker rank silent this long is taken for dead
   bool silent = false;             // not even the closing line
@@ -45,6 +46,11 @@ nlohmann::ordered_json residuals_json(const fit::Objective& objective, const std
 // match loaded and kept for the process's life: for MPI workers of runs that write their match
 // files as they go (kanegen diagnose --mpi)
 void resolve_problems_from_match_files();
+
+// the help of --threads (match, diagnose)
+inline constexpr const char* kThreadsHelp =
+    "threads to simulate on (default: the machine's cores), shared out among a round's islands; "
+    "the result does not depend on them";
 
 #ifdef KANEGEN_WITH_MPI
 // the help of --mpi-silence (match, diagnose)

@@ -23,6 +23,8 @@ kanegen_runtime_library(match
   src/match_file.cpp
   src/objective.cpp
   src/optimiser.cpp
+  src/evaluations_ahead.cpp
+  src/least_squares_polish.cpp
   src/overlay.cpp
   src/match_output.cpp
   src/synthetic.cpp

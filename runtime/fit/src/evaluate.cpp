@@ -40,6 +40,12 @@ Breakdown evaluate(const ScoreDefinition& d, const Comparison& c) {
   return b;
 }
 
+std::vector<std::vector<double>> least_squares_residuals(const ScoreDefinition& d, const Comparison& c) {
+  std::vector<std::vector<double>> out;
+  detail::add_residuals(d.root, c, 1.0, out);
+  return out;
+}
+
 const char* kind_name(Component::Kind k) {
   switch (k) {
     case Component::Kind::rms: return "rms";

@@ -38,16 +38,21 @@ double factor(const Component& k, const Comparison& c) {
   return k.scale / peak;
 }
 
-double leaf_value(const Component& k, const Comparison& c) {
+// a peak_value, peak_time or scalar leaf's signed difference, times its scale
+double signed_leaf_difference(const Component& k, const Comparison& c) {
   using K = Component::Kind;
   if (k.kind == K::scalar)
-    return std::abs(scalar_of(k, c.simulated_scalars, "simulated") - scalar_of(k, c.recorded_scalars, "recorded")) *
-           k.scale;
+    return (scalar_of(k, c.simulated_scalars, "simulated") - scalar_of(k, c.recorded_scalars, "recorded")) * k.scale;
   const auto& [sim, rec] = channel_pair(k, k.channel, c);
-  if (k.kind == K::rms) return rms_difference(sim, rec) * factor(k, c);
   const Extremum s = extremum(sim, k.extreme), r = extremum(rec, k.extreme);
-  if (k.kind == K::peak_value) return std::abs(s.value - r.value) * factor(k, c);
-  return std::abs(s.time - r.time) * k.scale;
+  if (k.kind == K::peak_value) return (s.value - r.value) * factor(k, c);
+  return (s.time - r.time) * k.scale;
+}
+
+double leaf_value(const Component& k, const Comparison& c) {
+  if (k.kind != Component::Kind::rms) return std::abs(signed_leaf_difference(k, c));
+  const auto& [sim, rec] = channel_pair(k, k.channel, c);
+  return rms_difference(sim, rec) * factor(k, c);
 }
 
 // sqrt(sum w_i c_i^2 / sum w_i)
@@ -72,6 +77,26 @@ ComponentValue evaluate_component(const Component& k, const Comparison& c) {
   for (const Component& child : k.of) out.of.push_back(evaluate_component(child, c));
   out.value = weighted_rms(out.of, k.weights);
   return out;
+}
+
+void add_residuals(const Component& k, const Comparison& c, double share, std::vector<std::vector<double>>& out) {
+  using K = Component::Kind;
+  if (k.kind == K::rms_of) {
+    double wsum = 0;
+    for (std::size_t i = 0; i < k.of.size(); ++i) wsum += k.weights.empty() ? 1.0 : k.weights[i];
+    for (std::size_t i = 0; i < k.of.size(); ++i)
+      add_residuals(k.of[i], c, share * (k.weights.empty() ? 1.0 : k.weights[i]) / wsum, out);
+    return;
+  }
+  if (k.kind != K::rms) {
+    out.push_back({std::sqrt(share) * signed_leaf_difference(k, c)});
+    return;
+  }
+  const auto& [sim, rec] = channel_pair(k, k.channel, c);
+  const double w = std::sqrt(share / static_cast<double>(sim.v.size())) * factor(k, c);
+  std::vector<double> r(sim.v.size());
+  for (std::size_t i = 0; i < r.size(); ++i) r[i] = w * (sim.v[i] - rec.v[i]);
+  out.push_back(std::move(r));
 }
 
 }  // namespace kanegen::fit::detail

@@ -156,7 +156,8 @@ OptimiserSpec optimiser(const Table& t) {
   o.seed = static_cast<unsigned>(whole("seed", o.seed, 0));
   o.restart_after = static_cast<unsigned>(whole("restart_after", o.restart_after, 0));
   o.polish = t.string_or("polish", "");
-  if (!o.polish.empty() && o.polish != "compass_search") t.error("polish", "polish must be \"compass_search\"");
+  if (!o.polish.empty() && o.polish != "compass_search" && o.polish != "levenberg_marquardt")
+    t.error("polish", "polish must be \"compass_search\" or \"levenberg_marquardt\"");
   o.polish_budget = static_cast<long>(whole("polish_budget", static_cast<double>(o.polish_budget), 1));
   o.target = t.number_or("target", 0.0);
   o.sigma0 = t.number_or("sigma0", o.sigma0);

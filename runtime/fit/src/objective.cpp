@@ -218,6 +218,30 @@ double Objective::fitness(const std::vector<double>& x) const {
   return sum / n;
 }
 
+double Objective::least_squares(const std::vector<double>& x, std::vector<std::vector<double>>& blocks) const {
+  blocks.clear();
+  double sum = 0;
+  int n = 0;
+  bool failed = false;
+  for (std::size_t k = 0; k < spec_.trials.size(); ++k)
+    if (spec_.trials[k].fitted) {
+      const TrialEvaluation e = evaluate(x, k);
+      if (e.failed) ++*failures_;
+      failed = failed || e.failed;
+      sum += e.score.total;
+      ++n;
+      if (!failed)
+        for (auto& b : least_squares_residuals(score_, e.comparison)) blocks.push_back(std::move(b));
+    }
+  if (failed) {
+    blocks.clear();
+  } else if (n > 1) {
+    for (auto& b : blocks)
+      for (double& r : b) r /= std::sqrt(static_cast<double>(n));
+  }
+  return sum / n;
+}
+
 Problem Objective::problem() const {
   Problem p;
   p.lower = lower_;
@@ -225,6 +249,9 @@ Problem Objective::problem() const {
   p.start = start_;
   p.name = "kanegen match " + std::filesystem::weakly_canonical(spec_.file).string();
   p.fitness = [this](const std::vector<double>& x) { return fitness(x); };
+  p.least_squares = [this](const std::vector<double>& x, std::vector<std::vector<double>>& blocks) {
+    return least_squares(x, blocks);
+  };
   return p;
 }
 

@@ -37,6 +37,8 @@
 
 #include "kanegen/atomic_file.h"
 #include "kanegen/fit/pagmo_problem.h"
+#include "evaluations_ahead.h"
+#include "kanegen/fit/least_squares_polish.h"
 
 PAGMO_S11N_PROBLEM_IMPLEMENT(kanegen::fit::PagmoProblem)
 
@@ -99,30 +101,20 @@ void unpack(const std::string& s, pagmo::algorithm& a, pagmo::population& p) {
   ar >> a >> p;
 }
 
-// fn(i) for i < n, each in its own thread; the first exception of any is rethrown after all end
-void in_threads(std::size_t n, const std::function<void(std::size_t)>& fn) {
-  std::vector<std::exception_ptr> errors(n);
-  std::vector<std::thread> threads;
-  for (std::size_t i = 0; i < n; ++i)
-    threads.emplace_back([&, i] {
-      try {
-        fn(i);
-      } catch (...) {
-        errors[i] = std::current_exception();
-      }
-    });
-  for (auto& t : threads) t.join();
-  for (const auto& e : errors)
-    if (e) std::rethrow_exception(e);
-}
-
 class ThreadRunner : public IslandRunner {
  public:
+  explicit ThreadRunner(unsigned threads) : threads_(threads) {}
   std::vector<std::string> evolve(const std::vector<std::string>& islands, unsigned generations) override {
     std::vector<std::string> out(islands.size());
-    in_threads(islands.size(), [&](std::size_t i) { out[i] = evolve_island(islands[i], generations); });
+    const unsigned each = std::max<unsigned>(1, threads_ / std::max<std::size_t>(1, islands.size()));
+    parallel_for(islands.size(), islands.size(),
+                 [&](std::size_t i) { out[i] = evolve_island(islands[i], generations, each); });
     return out;
   }
+  unsigned threads() const override { return threads_; }
+
+ private:
+  unsigned threads_;
 };
 
 // the algorithm of an island: pagmo's, one round's generations per evolve call, its state kept
@@ -212,19 +204,22 @@ std::vector<double> around(const std::vector<double>& start, const Problem& p, d
 
 // the first islands: populations seeded from the seed and the island's index, the first
 // individual of island 0 the start point, the others uniform in the bounds or about the start;
-// created in parallel (each one population's simulations)
+// simulated in parallel, the threads shared out among the islands
 std::vector<std::string> first_islands(const std::string& key, const Problem& p, const OptimiserSpec& o,
-                                       const std::vector<double>& start) {
+                                       const std::vector<double>& start, unsigned threads) {
   std::vector<std::string> out(o.islands);
   const bool about_start = o.first_population == "around_start";
-  in_threads(o.islands, [&](std::size_t i) {
+  const unsigned each = std::max(1u, threads / std::max(1u, o.islands));
+  parallel_for(o.islands, o.islands, [&](std::size_t i) {
     const pagmo::problem prob{PagmoProblem{key}};
     const unsigned seed = o.seed * 1000u + static_cast<unsigned>(i);
     pagmo::population pop(prob, 0u, seed + 500u);
     pagmo::detail::random_engine_type rng(seed + 250u);
-    if (i == 0) pop.push_back(start);
-    while (pop.size() < o.population)
-      pop.push_back(about_start ? around(start, p, o.start_spread, rng) : pagmo::random_decision_vector(prob, rng));
+    std::vector<std::vector<double>> xs;
+    if (i == 0) xs.push_back(start);
+    while (xs.size() < o.population)
+      xs.push_back(about_start ? around(start, p, o.start_spread, rng) : pagmo::random_decision_vector(prob, rng));
+    push_back_evaluated(pop, xs, each);
     out[i] = pack(make_algorithm(o, seed, p.lower.size()), pop);
   });
   return out;
@@ -243,7 +238,7 @@ long evaluations_of(const std::vector<std::string>& islands) {
 
 // ring migration in island order: island i's champion replaces island i+1's worst when better;
 // islands stale for restart_after rounds are re-drawn around nothing but their champion
-void between_rounds(State& st, const OptimiserSpec& o) {
+void between_rounds(State& st, const OptimiserSpec& o, unsigned threads) {
   const std::size_t n = st.islands.size();
   std::vector<pagmo::algorithm> algos(n);
   std::vector<pagmo::population> pops(n);
@@ -271,7 +266,9 @@ void between_rounds(State& st, const OptimiserSpec& o) {
       pagmo::population fresh(pops[i].get_problem(), 0u, seed);
       pagmo::detail::random_engine_type rng(seed + 250u);
       fresh.push_back(cx, cf);
-      while (fresh.size() < o.population) fresh.push_back(pagmo::random_decision_vector(fresh.get_problem(), rng));
+      std::vector<std::vector<double>> xs(o.population > 1 ? o.population - 1 : 0);
+      for (auto& x : xs) x = pagmo::random_decision_vector(fresh.get_problem(), rng);
+      push_back_evaluated(fresh, xs, threads);
       pops[i] = fresh;
       algos[i] = make_algorithm(o, seed, cx.size());
       st.stale[i] = 0;
@@ -285,7 +282,7 @@ void between_rounds(State& st, const OptimiserSpec& o) {
 }
 
 // a local search from the best (compass search), its simulations counted with the budget's
-void polish(State& st, const std::string& key, const OptimiserSpec& o) {
+void polish_by_compass_search(State& st, const std::string& key, const OptimiserSpec& o) {
   const pagmo::problem prob{PagmoProblem{key}};
   pagmo::population pop(prob, 0u, o.seed);
   pop.push_back(st.best_x);
@@ -301,15 +298,48 @@ void polish(State& st, const std::string& key, const OptimiserSpec& o) {
   last.best_x = st.best_x;
 }
 
+// Levenberg-Marquardt from the best (least_squares_polish.h): a convergence row and a report after
+// each of its steps, with the last round's number
+void polish_by_least_squares(State& st, const Problem& problem, const OptimiserSpec& o, unsigned threads,
+                             const std::function<void(const RoundReport&)>& report) {
+  const RoundReport last = st.convergence.back();
+  const auto t0 = std::chrono::steady_clock::now();
+  auto step = [&](long evaluations, double best, const std::vector<double>& best_x) {
+    RoundReport r = last;
+    r.evaluations = last.evaluations + evaluations;
+    if (best < last.best) {
+      r.best = best;
+      r.best_x = best_x;
+    }
+    r.wall_s = last.wall_s + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    r.evaluations_per_s = r.wall_s > last.wall_s ? evaluations / (r.wall_s - last.wall_s) : 0;
+    r.eta_s = r.evaluations_per_s > 0 ? std::max(0L, o.polish_budget - evaluations) / r.evaluations_per_s : 0;
+    r.polish = true;
+    st.convergence.push_back(r);
+    if (report) report(r);
+  };
+  const PolishResult p = polish_least_squares(problem, st.best_x, o.polish_budget, o.target, threads, step);
+  if (p.best < st.best) {
+    st.best = p.best;
+    st.best_x = p.best_x;
+  }
+  RoundReport& end = st.convergence.back();
+  end.evaluations = last.evaluations + p.evaluations;
+  end.best = st.best;
+  end.best_x = st.best_x;
+}
+
 }  // namespace
 
-std::unique_ptr<IslandRunner> thread_runner() { return std::make_unique<ThreadRunner>(); }
+std::unique_ptr<IslandRunner> thread_runner(unsigned threads) {
+  return std::make_unique<ThreadRunner>(threads > 0 ? threads : std::max(1u, std::thread::hardware_concurrency()));
+}
 
-std::string evolve_island(const std::string& island, unsigned generations) {
+std::string evolve_island(const std::string& island, unsigned generations, unsigned threads) {
   pagmo::algorithm a;
   pagmo::population p;
   unpack(island, a, p);
-  for (unsigned g = 0; g < generations; ++g) p = a.evolve(p);
+  evolve_with_evaluations_ahead(a, p, generations, threads);
   return pack(a, p);
 }
 
@@ -321,15 +351,15 @@ OptimiserResult optimise(const Problem& problem, const OptimiserSpec& o, const s
   if (resume && std::filesystem::exists(checkpoint)) {
     st = unpack_state(read_all(checkpoint));
   } else {
-    st.islands = first_islands(key, problem, o, problem.start);
-    between_rounds(st, o);  // the first champions, and a first migration
+    st.islands = first_islands(key, problem, o, problem.start, runner.threads());
+    between_rounds(st, o, runner.threads());  // the first champions, and a first migration
   }
   const auto t0 = std::chrono::steady_clock::now();
   long evals = evaluations_of(st.islands);
   const long evals0 = evals;
   while (evals < o.budget && !(o.target > 0 && st.best <= o.target)) {
     st.islands = runner.evolve(st.islands, 1);
-    between_rounds(st, o);
+    between_rounds(st, o, runner.threads());
     ++st.round;
     evals = evaluations_of(st.islands);
     RoundReport r;
@@ -344,7 +374,9 @@ OptimiserResult optimise(const Problem& problem, const OptimiserSpec& o, const s
     if (!checkpoint.empty()) write_file_atomically(checkpoint, pack_state(st));
     if (report) report(r);
   }
-  if (!o.polish.empty() && !st.convergence.empty()) polish(st, key, o);
+  if (o.polish == "compass_search" && !st.convergence.empty()) polish_by_compass_search(st, key, o);
+  if (o.polish == "levenberg_marquardt" && !st.convergence.empty() && !(o.target > 0 && st.best <= o.target))
+    polish_by_least_squares(st, problem, o, runner.threads(), report);
   OptimiserResult res;
   res.best = st.best;
   res.best_x = st.best_x;

@@ -13,8 +13,9 @@ target_link_libraries(kanegen_fit_test PRIVATE kanegen::fit GTest::gtest_main)
 target_compile_definitions(kanegen_fit_test PRIVATE KANEGEN_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
 gtest_discover_tests(kanegen_fit_test TEST_PREFIX "fit.")
 
-# the match library: the optimiser on closed-form problems (determinism, checkpoint and resume)
-add_executable(kanegen_match_test optimiser_test.cpp match_file_test.cpp residuals_test.cpp)
+# the match library: the optimiser on closed-form problems (determinism, checkpoint and resume, the
+# threads), the least-squares polish on a curve fit with a known truth
+add_executable(kanegen_match_test optimiser_test.cpp least_squares_polish_test.cpp match_file_test.cpp residuals_test.cpp)
 target_link_libraries(kanegen_match_test PRIVATE kanegen::match GTest::gtest_main)
 target_compile_definitions(kanegen_match_test PRIVATE KANEGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(kanegen_match_test TEST_PREFIX "match.")

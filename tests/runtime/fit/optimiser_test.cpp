@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <atomic>
 #include <map>
 #include <mutex>
 
@@ -151,6 +152,76 @@ TEST(Optimiser, CmaesFirstStepIsSigma0OfTheRange) {
     const std::vector<double> mean = rec.points[best];
     EXPECT_NEAR(rms_spread(rec.points, 40, 80, mean), sigma0 * 4, 0.2 * sigma0 * 4) << sigma0;
   }
+}
+
+// one island on 1, 2 and 3 threads: cmaes simulates each generation in parallel, sade in turn; the
+// run is the same bit for bit, and each point is simulated once (counted by the problem itself).
+// The coarse score (steps of 0.05) stalls the islands, so that restarts, simulated in parallel
+// too, happen.
+TEST(Optimiser, ThreadsDoNotChangeTheRun) {
+  for (const std::string algorithm : {"cmaes", "sade"}) {
+    std::vector<OptimiserResult> runs;
+    for (const unsigned threads : {1u, 2u, 3u}) {
+      auto runner = thread_runner(threads);
+      Recorder rec;
+      OptimiserSpec o = spec(algorithm, 1500);
+      o.islands = 1;
+      o.restart_after = 3;
+      Problem p = sphere("sphere threads " + algorithm + std::to_string(threads));
+      const auto smooth = p.fitness;
+      p.fitness = [smooth](const std::vector<double>& x) { return std::floor(smooth(x) * 20) / 20; };
+      runs.push_back(optimise(rec.wrap(p), o, "", false, *runner, nullptr));
+      EXPECT_EQ(static_cast<long>(rec.points.size()), runs.back().evaluations) << algorithm << " " << threads;
+    }
+    for (std::size_t k = 1; k < runs.size(); ++k) {
+      EXPECT_EQ(runs[k].best, runs[0].best) << algorithm;
+      EXPECT_EQ(runs[k].best_x, runs[0].best_x) << algorithm;
+      EXPECT_EQ(runs[k].evaluations, runs[0].evaluations) << algorithm;
+      ASSERT_EQ(runs[k].convergence.size(), runs[0].convergence.size()) << algorithm;
+      for (std::size_t r = 0; r < runs[0].convergence.size(); ++r)
+        EXPECT_EQ(runs[k].convergence[r].best, runs[0].convergence[r].best) << algorithm << " round " << r;
+    }
+  }
+}
+
+// the polishes after a short search: compass search improves on the rounds' best; Levenberg-Marquardt
+// on the sphere's residuals (x_i - 0.3 i) reaches its minimum, adds one convergence row per step,
+// and every simulation of either is counted
+TEST(Optimiser, PolishesFromTheRoundsBest) {
+  auto runner = thread_runner(2);
+  OptimiserSpec o = spec("cmaes", 100);
+  o.islands = 1;
+  o.polish_budget = 300;
+  std::atomic<long> calls{0};
+  Problem p = sphere("sphere polish");
+  p.fitness = [&calls, f = p.fitness](const std::vector<double>& x) { return ++calls, f(x); };
+  p.least_squares = [&calls](const std::vector<double>& x, std::vector<std::vector<double>>& blocks) {
+    ++calls;
+    blocks.assign(1, {});
+    double s = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) blocks[0].push_back(x[i] - 0.3 * i), s += (x[i] - 0.3 * i) * (x[i] - 0.3 * i);
+    return s;  // the score is the sum of squares itself here
+  };
+  const OptimiserResult rounds = optimise(p, o, "", false, *runner, nullptr);
+  for (const std::string polish : {"compass_search", "levenberg_marquardt"}) {
+    o.polish = polish;
+    calls = 0;
+    const OptimiserResult r = optimise(p, o, "", false, *runner, nullptr);
+    EXPECT_LT(r.best, rounds.best) << polish;
+    EXPECT_EQ(r.evaluations, calls.load()) << polish;
+    EXPECT_LE(r.evaluations, rounds.evaluations + o.polish_budget + 10) << polish;
+  }
+  calls = 0;
+  std::vector<RoundReport> reported;
+  const OptimiserResult lm = optimise(p, o, "", false, *runner, [&](const RoundReport& r) { reported.push_back(r); });
+  EXPECT_LT(lm.best, 1e-12);
+  std::size_t steps = 0;
+  for (const RoundReport& r : lm.convergence) steps += r.polish ? 1 : 0;
+  EXPECT_GE(steps, 2u);
+  EXPECT_EQ(lm.convergence.size(), lm.rounds + steps);
+  EXPECT_EQ(reported.size(), lm.convergence.size());
+  EXPECT_EQ(lm.convergence.back().best, lm.best);
+  EXPECT_EQ(lm.convergence.back().evaluations, lm.evaluations);
 }
 
 }  // namespace

@@ -166,6 +166,37 @@ TEST(Presets, TotalReproducesTable7_6) {
   EXPECT_NEAR(b.total, 3.66, 0.01);
 }
 
+// the least-squares form of both presets: the squares of the residuals sum to the match score's
+// square, with differences in every channel and scalar (a shifted GRF peak included) and penalties
+// that do not enter it; a difference's sign carries over to its residual
+TEST(Presets, LeastSquaresResidualsSumToTheScoreSquared) {
+  Comparison c = identical();
+  int k = 0;
+  for (auto& [name, pair] : c.channels) {
+    ++k;
+    pair.first = mapped(pair.first, [k](double t, double v) { return v * (1 + 0.02 * k * std::sin(7 * t + k)) + 0.01 * k; });
+  }
+  c.simulated_scalars["contact_time_s"] -= 0.004;
+  c.simulated_scalars["jump_height_m"] += 0.02;
+  c.simulated_scalars["max_horizontal_slip_m.toe"] = 0.05;  // a penalty
+  for (const std::string& name : preset_names()) {
+    const Breakdown b = evaluate(preset(name), c);
+    double sum = 0;
+    std::size_t n = 0;
+    const auto blocks = least_squares_residuals(preset(name), c);
+    for (const auto& block : blocks)
+      for (const double r : block) sum += r * r, ++n;
+    EXPECT_GT(b.penalty, 0.0) << name;
+    EXPECT_NEAR(sum, b.match * b.match, 1e-12 * b.match * b.match) << name;
+    EXPECT_GT(n, 6u * kN) << name;
+  }
+  // the contact time's residual is the signed difference: -0.4 % x sqrt(1/5) of the root
+  const auto blocks = least_squares_residuals(preset("mcerlain_naylor2017"), c);
+  bool found = false;
+  for (const auto& block : blocks) found = found || std::abs(block[0] - (-0.4 / std::sqrt(5.0))) < 1e-12;
+  EXPECT_TRUE(found);
+}
+
 TEST(Presets, CentreOfMassVariantReplacesJumpHeight) {
   Comparison c = identical();
   add_to_simulated(c, "com_horizontal_m", 0.01);  // 1 cm

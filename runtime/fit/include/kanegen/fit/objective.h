@@ -63,6 +63,10 @@ class Objective {
   // the mean score of the fitted trials; a failed simulation scores kFailedScore + 100 (1 - t/t_end)
   // when CVODE stopped at t, kFailedScore + 100 when it could not start; failures() counts them
   double fitness(const std::vector<double>& x) const;
+  // fitness(x), with `blocks` set to the fitted trials' least-squares residuals (score.h), each
+  // trial's divided by sqrt(fitted trials): their squares sum to the mean of the match scores'
+  // squares. Empty when a simulation failed.
+  double least_squares(const std::vector<double>& x, std::vector<std::vector<double>>& blocks) const;
   long failures() const { return failures_->load(); }
 
   static constexpr double kFailedScore = 1000.0;  // a failed simulation scores at least this (in %)

@@ -18,6 +18,10 @@ namespace kanegen::fit {
 struct Problem {
   std::vector<double> lower, upper, start;  // (n); start: the first individual of island 0
   std::function<double(const std::vector<double>&)> fitness;
+  // optional, for a least-squares polish: f(x), with `blocks` set to residuals whose squares sum
+  // to about f^2 (score.h's least_squares_residuals); a block's size may change with x; empty
+  // blocks for a failed evaluation. Thread-safe, never throws.
+  std::function<double(const std::vector<double>& x, std::vector<std::vector<double>>& blocks)> least_squares;
   std::string name;
 };
 
@@ -30,6 +34,7 @@ struct RoundReport {
   double wall_s = 0;             // since the run (or its resume) began
   double evaluations_per_s = 0;
   double eta_s = 0;              // to the budget
+  bool polish = false;           // a step of the least-squares polish, after the rounds
 };
 
 // runs islands' evolutions of one round: evolve(algorithms, populations) in place. The default runs
@@ -39,8 +44,13 @@ class IslandRunner {
   virtual ~IslandRunner() = default;
   // serialised (algorithm, population) per island in, evolved ones out (generations each)
   virtual std::vector<std::string> evolve(const std::vector<std::string>& islands, unsigned generations) = 0;
+  // the threads this process simulates on (the first populations, restarts)
+  virtual unsigned threads() const { return 1; }
 };
-std::unique_ptr<IslandRunner> thread_runner();
+// islands on `threads` threads (0: the machine's cores), shared out among the islands of a round;
+// an island with more than one thread simulates its generation in parallel where its algorithm
+// allows (cmaes). The result does not depend on the threads.
+std::unique_ptr<IslandRunner> thread_runner(unsigned threads = 0);
 
 struct OptimiserResult {
   std::vector<double> best_x;

@@ -24,16 +24,20 @@ std::shared_ptr<const Problem> registered_problem(const std::string& key);
 // made as it goes) builds it from its key
 void set_problem_resolver(std::function<std::shared_ptr<const Problem>(const std::string& key)> resolver);
 
-// evolve one serialised island (algorithm, population) by `generations` evolve calls; the MPI
-// workers and the thread runner both call it
-std::string evolve_island(const std::string& island, unsigned generations);
+// evolve one serialised island (algorithm, population) by `generations` evolve calls, its
+// simulations on `threads` threads where its algorithm allows (evaluations_ahead.h); the MPI workers
+// and the thread runner both call it
+std::string evolve_island(const std::string& island, unsigned generations, unsigned threads = 1);
+
+class EvaluationsAhead;
 
 struct PagmoProblem {
   std::string key;
   std::shared_ptr<const Problem> p;
+  std::shared_ptr<EvaluationsAhead> ahead;  // when set, answers fitness (not serialised)
   PagmoProblem() = default;
   explicit PagmoProblem(std::string k) : key(std::move(k)), p(registered_problem(key)) {}
-  pagmo::vector_double fitness(const pagmo::vector_double& x) const { return {p->fitness(x)}; }
+  pagmo::vector_double fitness(const pagmo::vector_double& x) const;
   std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const { return {p->lower, p->upper}; }
   pagmo::thread_safety get_thread_safety() const { return pagmo::thread_safety::constant; }
   std::string get_name() const { return p ? p->name : key; }

@@ -121,6 +121,13 @@ Needs needs(const ScoreDefinition& d);
 // Non-finite inputs give a non-finite total (the caller treats it as a failed simulation).
 Breakdown evaluate(const ScoreDefinition& d, const Comparison& c);
 
+// the match score as least squares (penalties not included): blocks of signed residuals whose
+// squares sum to match^2, one block per leaf in the tree's order. An rms leaf gives one residual
+// per sample, sqrt(W / n) x its scale x (simulated - recorded); a peak_value, peak_time or scalar
+// leaf one, sqrt(W) x its scale x the signed difference. W is the leaf's share of the root, the
+// product of w_i / sum w down the tree. Throws as evaluate does.
+std::vector<std::vector<double>> least_squares_residuals(const ScoreDefinition& d, const Comparison& c);
+
 // the kinds' names as written in score definitions ("rms", "rms_of", "over_limit", ...)
 const char* kind_name(Component::Kind k);
 const char* kind_name(Penalty::Kind k);
