@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <stdexcept>
@@ -22,9 +23,9 @@ constexpr double kStep = 2e-3;  // the difference quotient's step in z: 1e-3 of 
 double fraction_of(double z) { return 0.5 * (1.0 + std::sin(z)); }
 double z_of(double fraction) { return std::asin(std::clamp(2.0 * fraction - 1.0, -1.0, 1.0)); }
 
-// the problem's residuals as Eigen's functor: z (n) -> r (m), laid out in
-// the blocks of the start point (each block zero-padded to a quarter more than its size there, or
-// cut). A failed simulation gives r with every entry f / sqrt(m), so |r| is its score.
+// the problem's residuals as Eigen's functor: z (n) -> r (m), laid out in the blocks of the start
+// point (each block zero-padded to a quarter more than its size there, or cut). A failed simulation
+// gives r with every entry f / sqrt(m), so |r| is its score.
 class Residuals : public Eigen::DenseFunctor<double> {
  public:
   Residuals(const Problem& p, std::vector<std::size_t> layout, unsigned threads, long budget)
