@@ -14,10 +14,6 @@
 
 namespace kanegen::fit {
 
-pagmo::vector_double PagmoProblem::fitness(const pagmo::vector_double& x) const {
-  return {ahead ? ahead->fitness(x) : p->fitness(x)};
-}
-
 double EvaluationsAhead::fitness(const std::vector<double>& x) {
   std::lock_guard<std::mutex> lock(mutex_);
   const auto it = known_.find(x);

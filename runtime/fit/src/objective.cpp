@@ -205,21 +205,8 @@ TrialEvaluation Objective::evaluate(const std::vector<double>& x, std::size_t tr
   return e;
 }
 
-double Objective::fitness(const std::vector<double>& x) const {
-  double sum = 0;
-  int n = 0;
-  for (std::size_t k = 0; k < spec_.trials.size(); ++k)
-    if (spec_.trials[k].fitted) {
-      const TrialEvaluation e = evaluate(x, k);
-      if (e.failed) ++*failures_;
-      sum += e.score.total;
-      ++n;
-    }
-  return sum / n;
-}
-
-double Objective::least_squares(const std::vector<double>& x, std::vector<std::vector<double>>& blocks) const {
-  blocks.clear();
+double Objective::fitted_mean(const std::vector<double>& x, std::vector<std::vector<double>>* blocks) const {
+  if (blocks) blocks->clear();
   double sum = 0;
   int n = 0;
   bool failed = false;
@@ -230,16 +217,20 @@ double Objective::least_squares(const std::vector<double>& x, std::vector<std::v
       failed = failed || e.failed;
       sum += e.score.total;
       ++n;
-      if (!failed)
-        for (auto& b : least_squares_residuals(score_, e.comparison)) blocks.push_back(std::move(b));
+      if (blocks && !failed)
+        for (auto& b : least_squares_residuals(score_, e.comparison)) blocks->push_back(std::move(b));
     }
-  if (failed) {
-    blocks.clear();
-  } else if (n > 1) {
-    for (auto& b : blocks)
+  if (blocks && failed) blocks->clear();
+  if (blocks && n > 1)
+    for (auto& b : *blocks)
       for (double& r : b) r /= std::sqrt(static_cast<double>(n));
-  }
   return sum / n;
+}
+
+double Objective::fitness(const std::vector<double>& x) const { return fitted_mean(x, nullptr); }
+
+double Objective::least_squares(const std::vector<double>& x, std::vector<std::vector<double>>& blocks) const {
+  return fitted_mean(x, &blocks);
 }
 
 Problem Objective::problem() const {

@@ -43,6 +43,10 @@
 PAGMO_S11N_PROBLEM_IMPLEMENT(kanegen::fit::PagmoProblem)
 
 namespace kanegen::fit {
+
+pagmo::vector_double PagmoProblem::fitness(const pagmo::vector_double& x) const {
+  return {ahead ? ahead->fitness(x) : p->fitness(x)};
+}
 namespace {
 
 // ---- the problems a checkpoint names, by key -----------------------------------------------
@@ -101,12 +105,17 @@ void unpack(const std::string& s, pagmo::algorithm& a, pagmo::population& p) {
   ar >> a >> p;
 }
 
+// each island's share of the threads (at least one)
+unsigned threads_per_island(unsigned threads, std::size_t islands) {
+  return std::max<unsigned>(1, threads / std::max<std::size_t>(1, islands));
+}
+
 class ThreadRunner : public IslandRunner {
  public:
   explicit ThreadRunner(unsigned threads) : threads_(threads) {}
   std::vector<std::string> evolve(const std::vector<std::string>& islands, unsigned generations) override {
     std::vector<std::string> out(islands.size());
-    const unsigned each = std::max<unsigned>(1, threads_ / std::max<std::size_t>(1, islands.size()));
+    const unsigned each = threads_per_island(threads_, islands.size());
     parallel_for(islands.size(), islands.size(),
                  [&](std::size_t i) { out[i] = evolve_island(islands[i], generations, each); });
     return out;
@@ -209,7 +218,7 @@ std::vector<std::string> first_islands(const std::string& key, const Problem& p,
                                        const std::vector<double>& start, unsigned threads) {
   std::vector<std::string> out(o.islands);
   const bool about_start = o.first_population == "around_start";
-  const unsigned each = std::max(1u, threads / std::max(1u, o.islands));
+  const unsigned each = threads_per_island(threads, o.islands);
   parallel_for(o.islands, o.islands, [&](std::size_t i) {
     const pagmo::problem prob{PagmoProblem{key}};
     const unsigned seed = o.seed * 1000u + static_cast<unsigned>(i);

@@ -73,6 +73,8 @@ class Objective {
 
  private:
   Comparison compare(const simulate::SimulationResult& r, const TrialData& d) const;
+  // the mean score of the fitted trials; with blocks, their least-squares residuals too
+  double fitted_mean(const std::vector<double>& x, std::vector<std::vector<double>>* blocks) const;
   MatchSpec spec_;
   const Model& model_;
   simulate::ScenarioFile base_;  // the scenario with the match's sets
